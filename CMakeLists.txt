@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(hfnpr VERSION 0.1.0 LANGUAGES C CXX)
+
+# Artistic rendering of functionally defined volumes:
+#   hfvox/  HyperFun interpreter and voxelizer (library + CLI)
+#   npr/    our renderer code (extended DF3 reader, threshold crossings, strokes),
+#           unit-tested on its own and linked into the patched POV-Ray
+#   cmake/PovRay.cmake  fetches nothing itself: third_party/fetch-povray.sh obtains the
+#           source, the series in povray-patches/ is applied, POV-Ray is built.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(HFNPR_BUILD_POVRAY "Fetch, patch and build POV-Ray 3.7.0.10" ON)
+option(HFNPR_BUILD_TESTS "Build the tests" ON)
+option(HFNPR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HFNPR_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+if(HFNPR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(cmake/Dependencies.cmake)
+
+add_subdirectory(npr)
+add_subdirectory(hfvox)
+
+if(HFNPR_BUILD_POVRAY)
+  include(cmake/PovRay.cmake)
+endif()
+
+if(HFNPR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+  add_subdirectory(bench)
+endif()

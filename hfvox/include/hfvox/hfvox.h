@@ -1,0 +1,105 @@
+// hfvox: a HyperFun interpreter compiled to a batch evaluator.
+//
+// The public interface is small on purpose: compile a model once (parse, check, compile to a
+// tape), then evaluate it from as many threads as you like, each through its own Evaluator.
+//
+//   hfvox::CompileOptions opt;            // object name, parameters a[], outputs wanted, ...
+//   hfvox::Model m = hfvox::Model::compile(source, "steam.hf", opt);
+//   auto ev = m.make_evaluator();         // per-thread scratch memory
+//   ev->evaluate(coords, n, out, errors); // coords: x[1..dim] of n points, SoA
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace hfvox {
+
+// A problem found before evaluation: syntax, unknown name, wrong argument count, constant index
+// out of range, ... what() reads "file:line:column: error: message".
+class CompileError : public std::runtime_error {
+ public:
+  CompileError(std::string file, int line, int column, const std::string& message);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  int column() const { return column_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string file_;
+  int line_, column_;
+  std::string message_;
+};
+
+struct ObjectInfo {
+  std::string name;  // as written in the file
+  int x_dim = 0;     // x[n]
+  int a_dim = 0;     // a[m]
+  int s_dim = 0;     // s[k], 0 when the object has no attribute array
+};
+
+// Which values evaluate() produces, in this order: f (if wanted), then s[i] for each listed i.
+struct Outputs {
+  bool f = true;
+  std::vector<int> s;  // 1-based attribute indices
+};
+
+struct CompileOptions {
+  std::string object;           // empty: "my_model", else the only object, else an error
+  std::vector<double> params;   // a[1..m]; missing ones are 0
+  Outputs outputs;              // default: f only
+  std::uint64_t noise_seed = 1; // seeds the deterministic noise tables (lib/noise.h)
+  std::int64_t max_steps = 100'000'000;  // bound on loop iterations per point (StepLimit error)
+  bool optimize = true;         // constant folding, CSE and dead-code elimination
+};
+
+// Parse and check a file; list its objects (for `hfvox check`).
+std::vector<ObjectInfo> list_objects(std::string_view source, const std::string& file_name);
+
+struct TapeStats {
+  int instructions = 0;   // instructions on the compiled tape
+  int registers = 0;      // registers of one batch (each holds one value per point)
+  int library_calls = 0;  // calls of standard-library functions among the instructions
+};
+
+class Evaluator;
+
+class Model {
+ public:
+  static Model compile(std::string_view source, const std::string& file_name,
+                       const CompileOptions& options);
+  Model(Model&&) noexcept;
+  Model& operator=(Model&&) noexcept;
+  ~Model();
+
+  const ObjectInfo& info() const;
+  int output_count() const;  // number of values per point that evaluate() writes
+  TapeStats stats() const;
+  std::string disassemble() const;  // the tape, one instruction per line (for --dump-tape)
+
+  // Thread-safe: each thread makes its own evaluator; the Model itself is immutable.
+  std::unique_ptr<Evaluator> make_evaluator() const;
+
+  struct Impl;
+
+ private:
+  explicit Model(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+class Evaluator {
+ public:
+  virtual ~Evaluator() = default;
+  // Any n >= 0 (internally batches of a few hundred points). A point's results do not depend
+  // on the other points of the call.
+  // coords: n points as x[d][i] = coords[d * n + i] for d < info().x_dim.
+  // out: output_count() rows of n values, out[o * n + i].
+  // errors (may be null): n bit masks, bit k set when ErrorKind k happened at point i
+  // (hfvox/error_kind.h); those points get finite values.
+  virtual void evaluate(const double* coords, int n, double* out, std::uint32_t* errors) = 0;
+};
+
+}  // namespace hfvox

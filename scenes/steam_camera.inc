@@ -1,0 +1,10 @@
+// The view of the thesis's steam images: the plume (modelled in -8..8 with its skeleton along
+// +y) seen from the front. Steam_Camera_Angle (degrees about y, default 0) turns the camera
+// around the plume for the animation of section 5.3.
+#ifndef (Steam_Camera_Angle) #declare Steam_Camera_Angle = 0; #end
+camera {
+  location <0, 0, -26>
+  look_at <0, 0, 0>
+  angle 40
+  rotate y * Steam_Camera_Angle
+}
