@@ -20,7 +20,7 @@ packages=(
   povray povray-includes
   # our libraries
   libopenimageio-dev openimageio-tools libglm-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libsleef-dev libopenvdb-dev
+  libsleef-dev libopenvdb-dev libboost-iostreams-dev
   # animation, fuzzing, plots
   ffmpeg parallel clang libclang-rt-14-dev python3
 )

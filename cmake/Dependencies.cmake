@@ -10,8 +10,11 @@ macro(hfnpr_require found debian_package what)
   endif()
 endmacro()
 
-find_package(OpenImageIO CONFIG QUIET)
-hfnpr_require(OpenImageIO_FOUND libopenimageio-dev "OpenImageIO")
+# Through pkg-config: Debian's OpenImageIO CMake config names OpenCV include paths that only
+# exist with libopencv-dev installed, which we do not need.
+pkg_check_modules(OIIO QUIET IMPORTED_TARGET OpenImageIO)
+hfnpr_require(OIIO_FOUND libopenimageio-dev "OpenImageIO")
+add_library(OpenImageIO::OpenImageIO ALIAS PkgConfig::OIIO)
 
 find_package(glm CONFIG QUIET)
 hfnpr_require(glm_FOUND libglm-dev "GLM")

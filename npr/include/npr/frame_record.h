@@ -1,0 +1,78 @@
+// What the npr media of one frame leave behind for the pass that runs after all pixels are
+// traced: for each media style, the level each pixel's centre ray reached (its level map) and
+// the depth of each level's first crossing; and a copy of the traced image the pass draws into.
+//
+// Tracing threads record concurrently (each pixel's centre ray is traced by one thread); the
+// pass runs once, single-threaded, after all of them, so its result does not depend on the
+// thread count.
+#ifndef NPR_FRAME_RECORD_H
+#define NPR_FRAME_RECORD_H
+
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "npr/media_style.h"
+#include "npr/stroke_images.h"
+#include "npr/threshold_crossings.h"
+
+namespace npr {
+
+// One style's record: merged levels (MediaStyle::thresholds) per pixel, top row first.
+class LevelRecord {
+ public:
+  LevelRecord(const MediaStyle* style, int width, int height);
+  const MediaStyle& style() const { return *style_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  // The deepest merged level a pixel reached and the first-crossing depths of its levels
+  // (+infinity where not reached). A pixel recorded twice (its ray crossed two containers of
+  // the same style) keeps the deeper level and the nearer depths.
+  void record(int x, int y, const CrossingResult& found);
+  int mergedLevel(int x, int y) const { return merged_[index(x, y)]; }
+  float depth(int x, int y, int mergedLevel) const;
+  // The level map of npr_strokes levels (0 = none), for the stroke pass.
+  std::vector<std::uint8_t> strokeLevels() const;
+  // The level map of npr_threshold levels (0 = none).
+  std::vector<std::uint8_t> thresholdLevels() const;
+
+ private:
+  std::size_t index(int x, int y) const { return std::size_t(y) * std::size_t(width_) + std::size_t(x); }
+  const MediaStyle* style_;
+  int width_, height_, levels_;
+  std::vector<std::uint8_t> merged_;
+  std::vector<float> depths_;  // levels_ per pixel
+};
+
+class FrameRecord {
+ public:
+  FrameRecord(int width, int height);
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+  // Thread-safe. Pixels outside the frame are ignored.
+  void record(const MediaStyle* style, int x, int y, const CrossingResult& found);
+
+  // Thread-safe: a traced block of pixels, POV-Ray's RGBFT floats, 5 per pixel, rows left..right
+  // from top to bottom (inclusive bounds).
+  void storePixels(int left, int top, int right, int bottom, const float* rgbft);
+  const std::vector<float>& pixels() const { return rgbft_; }
+
+  // The records, in the order their styles were first parsed (MediaStyle::sequence).
+  std::vector<const LevelRecord*> records() const;
+
+  // After all pixels are traced: draws every style's strokes into the stored image. Returns
+  // true when any style has strokes (the image may then have changed).
+  bool applyPass();
+
+ private:
+  int width_, height_;
+  mutable std::mutex mutex_;
+  std::vector<std::unique_ptr<LevelRecord>> records_;
+  std::vector<float> rgbft_;
+};
+
+}  // namespace npr
+
+#endif

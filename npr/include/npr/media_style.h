@@ -1,0 +1,78 @@
+// What a media's npr blocks say (`npr_threshold { ... }`, `npr_strokes { ... }` inside
+// `media { }`), as plain data the POV-Ray parser fills in and the renderer reads.
+//
+// Both blocks list density thresholds. One ray query finds the crossings of all of them at
+// once: MediaStyle::finalize() merges the two lists into one strictly increasing list and
+// remembers, for each block, which merged index each of its levels is.
+#ifndef NPR_MEDIA_STYLE_H
+#define NPR_MEDIA_STYLE_H
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "npr/stroke_style.h"
+#include "npr/threshold_crossings.h"
+
+namespace npr {
+
+// A colour as POV-Ray gives it: rgb plus filter and transmit (0 = opaque).
+struct Rgbft {
+  float red = 0, green = 0, blue = 0, filter = 0, transmit = 0;
+};
+
+// The colour `level` puts over what lies behind it, the way POV-Ray composites a surface
+// colour with filter f and transmit t over the colour B seen through it:
+//   rgb      = (1 - f - t) c + f c B + t B            (per channel)
+//   transmit = (t + f grey(c)) B.transmit,  filter = f B.filter
+// so f = t = 0 hides B, t = 1 shows B unchanged, f = 1 tints B by c.
+Rgbft compositeOver(const Rgbft& level, const Rgbft& behind);
+
+struct ThresholdEntry {
+  double threshold = 0;
+  Rgbft colour;
+};
+
+// npr_threshold { [T1 colour1] ... [Tn colourn]  crossing exact | crossing sampled N }
+struct ThresholdStyle {
+  std::vector<ThresholdEntry> entries;  // strictly increasing thresholds
+  CrossingOptions crossing;             // exact (default) or sampled N
+};
+
+struct StrokeEntry {
+  double threshold = 0;
+  StrokeLevelStyle look;  // colour and width of level k's strokes
+};
+
+// npr_strokes { [T1 colour1 width w1] ... spacing S keep K seed N }
+struct StrokeMediaStyle {
+  std::vector<StrokeEntry> entries;  // strictly increasing thresholds
+  StrokeStyle style;                 // spacing, keep, seed, ...; levels filled by finalize()
+};
+
+struct MediaStyle {
+  std::optional<ThresholdStyle> threshold;
+  std::optional<StrokeMediaStyle> strokes;
+
+  // Filled by finalize():
+  std::vector<double> thresholds;       // all thresholds of both blocks, strictly increasing
+  std::vector<int> thresholdLevelOf;    // merged level m (1-based, index m) -> npr_threshold level
+  std::vector<int> strokeLevelOf;       // merged level m -> npr_strokes level
+  CrossingOptions crossing;             // the threshold block's, else exact
+  // Order of finalize() calls in this process: the frame pass draws styles in parse order, so
+  // overlapping strokes of two media stack the same way in every run.
+  long sequence = 0;
+
+  // Checks both blocks (at least one entry each, finite thresholds strictly increasing, at most
+  // kMaxThresholdLevels in all, stroke widths > 0, spacing >= 1, keep in [0,1]) and builds the
+  // merged list. Returns "" when usable, else a message naming the block, entry and value.
+  std::string finalize();
+
+  // The npr_threshold level for a merged level reached (0 = none).
+  int thresholdLevel(int mergedLevel) const { return thresholdLevelOf.at(mergedLevel); }
+  int strokeLevel(int mergedLevel) const { return strokeLevelOf.at(mergedLevel); }
+};
+
+}  // namespace npr
+
+#endif

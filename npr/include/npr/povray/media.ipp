@@ -1,0 +1,203 @@
+// hfnpr glue for POV-Ray's media: the density-threshold cartoon method (thesis section 4.3).
+//
+// Compiled inside POV-Ray's source/backend/interior/media.cpp, which includes this file
+// (patch 0003-npr-threshold.patch); the only place where npr's crossing finder meets
+// POV-Ray's Media, Ray and density pigments.
+//
+// A media with an npr block does no emission, absorption or scattering integration and no
+// light sampling: its colour along a ray is the colour of the deepest threshold level the ray
+// reaches, composited over what lies behind. Media without npr blocks never get here beyond
+// one pointer test per media in ComputeMedia.
+
+#include <memory>
+#include <vector>
+
+#include "backend/math/matrices.h"
+#include "backend/pattern/warps.h"
+
+#include "npr/frame_record.h"
+#include "npr/media_style.h"
+#include "npr/threshold_crossings.h"
+
+namespace pov
+{
+
+// How one media's rays meet its density: either an exact search in a density file's voxels
+// (rays mapped into the file's unit cube by the density's transformations), or sampling with
+// refinement of POV-Ray's own density evaluation (any other density).
+class NprMediaBinding
+{
+	public:
+		// The exact path applies when the density is a single density_file pattern whose value
+		// is the file's density itself: no colour/density map, ramp wave, frequency 0 (or 1 with
+		// phase 0 and no sample above 1), and only transformations among its warps.
+		NprMediaBinding(const Media& media)
+		{
+			const PIGMENT *density = media.Density;
+			if(density != NULL && density->Next == NULL && density->Type == DENSITY_FILE_PATTERN &&
+			   density->Blend_Map == NULL && density->Wave_Type == RAMP_WAVE &&
+			   density->Vals.Density_File != NULL && density->Vals.Density_File->Data != NULL &&
+			   Npr_OnlyTransforms(density->Warps))
+			{
+				std::shared_ptr<const npr::Volume> volume = Npr_VolumeOf(density->Vals.Density_File->Data);
+				const bool identityWave = density->Frequency == 0.0 ||
+				                          (density->Frequency == 1.0 && density->Phase == 0.0 && Npr_MaxSample(*volume) <= 1.0);
+				if(volume && identityWave)
+				{
+					finder.reset(new npr::VolumeCrossingFinder(volume,
+					             npr::interpolationFromPovray(density->Vals.Density_File->Interpolation)));
+					warps = density->Warps;
+				}
+			}
+			this->density = density;
+		}
+
+		npr::CrossingResult Find(const npr::MediaStyle& style, const Ray& ray, DBL depth, TraceThreadData *td) const
+		{
+			if(finder)
+			{
+				// Map the ray into the file's unit cube through the density's transformations; the
+				// map is affine, so the ray parameter t is the same on both sides.
+				npr::Ray r;
+				VECTOR p0, p1;
+				Assign_Vector(p0, ray.Origin);
+				VAdd(p1, ray.Origin, ray.Direction);
+				Npr_Warp(p0, warps);
+				Npr_Warp(p1, warps);
+				r.origin = npr::Vec3{p0[X], p0[Y], p0[Z]};
+				r.direction = npr::Vec3{p1[X] - p0[X], p1[Y] - p0[Y], p1[Z] - p0[Z]};
+				return finder->find(r, 0.0, depth, &style.thresholds[0], (int)style.thresholds.size(), style.crossing);
+			}
+			NprPigmentDensity f(density, td);
+			npr::Ray r;
+			r.origin = npr::Vec3{ray.Origin[X], ray.Origin[Y], ray.Origin[Z]};
+			r.direction = npr::Vec3{ray.Direction[X], ray.Direction[Y], ray.Direction[Z]};
+			return npr::findFunctionCrossings(f, r, 0.0, depth, &style.thresholds[0], (int)style.thresholds.size(), style.crossing);
+		}
+
+		bool IsExact() const { return (bool)finder; }
+
+	private:
+		std::unique_ptr<npr::VolumeCrossingFinder> finder;
+		const WARP *warps = NULL;
+		const PIGMENT *density = NULL;
+
+		// POV-Ray's density at a point, as media sees it (the product of the media's density
+		// pigments); its grey value (mean of red, green, blue) is compared with the thresholds.
+		class NprPigmentDensity : public npr::DensityFunction
+		{
+			public:
+				NprPigmentDensity(const PIGMENT *d, TraceThreadData *t) : density(d), td(t) {}
+				double operator()(const npr::Vec3& p) const
+				{
+					if(density == NULL)
+						return 1.0; // a media without density has density 1 everywhere
+					RGBColour c;
+					Evaluate_Density_Pigment(density, Vector3d(p.x, p.y, p.z), c, td);
+					return (c.red() + c.green() + c.blue()) / 3.0;
+				}
+			private:
+				const PIGMENT *density;
+				TraceThreadData *td;
+		};
+
+		static bool Npr_OnlyTransforms(const WARP *warp)
+		{
+			for(; warp != NULL; warp = warp->Next_Warp)
+				if(warp->Warp_Type != TRANSFORM_WARP && warp->Warp_Type != NO_WARP)
+					return false;
+			return true;
+		}
+
+		// What Warp_EPoint does for a chain of transformations.
+		static void Npr_Warp(VECTOR p, const WARP *warp)
+		{
+			for(; warp != NULL; warp = warp->Next_Warp)
+				if(warp->Warp_Type == TRANSFORM_WARP)
+					MInvTransPoint(p, p, &(reinterpret_cast<const TRANS *>(warp)->Trans));
+		}
+
+		static double Npr_MaxSample(const npr::Volume& v)
+		{
+			double m = 0.0;
+			for(size_t n = 0; n < v.sampleCount(); n++)
+				m = std::max(m, v.density(n));
+			return m;
+		}
+
+		// The samples of a density file as an npr::Volume: an extended file's own volume, or
+		// for a stock file a copy of its samples (made once, kept with the file's data).
+		static std::shared_ptr<const npr::Volume> Npr_VolumeOf(DENSITY_FILE_DATA *data)
+		{
+			if(data->Npr_Volume == NULL)
+			{
+				npr::Df3Format format;
+				format.kind = npr::Df3Kind::Stock;
+				format.type = data->Type == 4 ? npr::SampleType::UInt32 :
+				              data->Type == 2 ? npr::SampleType::UInt16 : npr::SampleType::UInt8;
+				if((data->Type != 1 && data->Type != 2 && data->Type != 4) || data->Sx == 0 || data->Sy == 0 || data->Sz == 0)
+					return std::shared_ptr<const npr::Volume>();
+				npr::Volume *v = new npr::Volume(int(data->Sx), int(data->Sy), int(data->Sz), format);
+				const size_t n = v->sampleCount();
+				for(size_t i = 0; i < n; i++)
+					v->setRaw(i, data->Type == 4 ? data->Density32[i] : data->Type == 2 ? data->Density16[i] : data->Density8[i]);
+				data->Npr_Volume = v;
+			}
+			// The file's data owns the volume and outlives every media that uses it.
+			return std::shared_ptr<const npr::Volume>(data->Npr_Volume, [](const npr::Volume*) {});
+		}
+};
+
+// After parsing and transformations: an npr media simulates nothing else, and binds its rays
+// to its density.
+static void Npr_PostProcess(Media& media)
+{
+	if(!media.Npr_Style)
+		return;
+	media.use_absorption = false;
+	media.use_emission = false;
+	media.use_scattering = false;
+	media.use_extinction = false;
+	media.Npr_Binding = std::make_shared<const NprMediaBinding>(media);
+}
+
+static inline bool Npr_AnyNprMedia(const MediaVector& medias)
+{
+	for(MediaVector::const_iterator i(medias.begin()); i != medias.end(); i++)
+		if((*i)->Npr_Style)
+			return true;
+	return false;
+}
+
+// The npr media of `medias` along the ray's segment [0, isect.Depth]: each composites the
+// colour of the deepest level its ray reaches over `colour` (what lies behind), and a pixel's
+// centre ray records its levels when the frame has a stroke pass. Shadow rays pass npr media
+// untouched: they cast no shadow and need no light sampling.
+static void Npr_ComputeMedia(const MediaVector& medias, const Ray& ray, const Intersection& isect,
+                             Colour& colour, TraceThreadData *td)
+{
+	if(ray.IsShadowTestRay())
+		return;
+	for(MediaVector::const_iterator i(medias.begin()); i != medias.end(); i++)
+	{
+		const Media& media = **i;
+		if(!media.Npr_Style || !media.Npr_Binding)
+			continue;
+		const npr::MediaStyle& style = *media.Npr_Style;
+		const npr::CrossingResult found = media.Npr_Binding->Find(style, ray, isect.Depth, td);
+		// The centre ray of a pixel leaves its levels for the frame pass (strokes).
+		if(found.level > 0 && td->Npr_RecordPixel && td->Npr_Frame != NULL)
+			td->Npr_Frame->record(&style, td->Npr_PixelX, td->Npr_PixelY, found);
+		const int level = style.threshold ? style.thresholdLevel(found.level) : 0;
+		if(level > 0)
+		{
+			npr::Rgbft behind;
+			behind.red = colour.red(); behind.green = colour.green(); behind.blue = colour.blue();
+			behind.filter = colour.filter(); behind.transmit = colour.transm();
+			const npr::Rgbft out = npr::compositeOver(style.threshold->entries[level - 1].colour, behind);
+			colour = Colour(out.red, out.green, out.blue, out.filter, out.transmit);
+		}
+	}
+}
+
+}

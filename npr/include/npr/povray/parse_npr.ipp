@@ -1,0 +1,168 @@
+// hfnpr glue for POV-Ray's parser: the npr blocks inside `media { }`.
+//
+// Compiled inside POV-Ray's source/backend/parser/parstxtr.cpp, which includes this file at its
+// end (patch 0003-npr-threshold.patch). The blocks' meaning and their checks are npr's
+// (npr/media_style.h); here only the tokens are read.
+//
+//   npr_threshold {
+//     [T colour] ...               thresholds strictly increasing, colours may have filter/transmit
+//     crossing exact               (default) every level found, depths to 1e-7 of the segment
+//     crossing sampled N           N evenly spaced samples per segment (the thesis's search)
+//   }
+//
+//   npr_strokes {
+//     [T colour width W] ...       thresholds strictly increasing, widths in pixels (> 0)
+//     spacing S                    image rows between contour points on the outermost level (6)
+//     keep K                       fraction of strokes kept on each deeper level, 0..1 (0.6)
+//     seed N                       random choices of `keep` (1)
+//     coherent on|off              tie each keep choice to its contour, not the frame (on)
+//     bend B                       how far strokes bow outward, of their chord (0.3)
+//     close_bottom on|off          draw bottom lines where a region closes below (on)
+//   }
+//
+// The keywords inside the blocks (crossing, exact, sampled, keep, coherent, bend,
+// close_bottom) are read as words, not reserved, so scenes that use them as identifiers
+// elsewhere keep working; width, spacing and seed are POV-Ray's own reserved words.
+
+#include <memory>
+#include <string>
+
+#include "npr/media_style.h"
+
+namespace pov
+{
+
+// True when the current token is the word `word` (whatever the tokenizer made of it).
+bool Parser::Npr_TokenIs(const char *word)
+{
+	return Token.Token_String != NULL && strcmp(Token.Token_String, word) == 0;
+}
+
+npr::Rgbft Parser::Npr_ParseColour()
+{
+	Colour c;
+	Parse_Colour(c);
+	npr::Rgbft out;
+	out.red = c.red(); out.green = c.green(); out.blue = c.blue();
+	out.filter = c.filter(); out.transmit = c.transm();
+	return out;
+}
+
+// Media keeps an immutable style; each block parses into a copy and finalize() checks it.
+void Parser::Npr_FinishStyle(Media *media, const std::shared_ptr<npr::MediaStyle>& style)
+{
+	const std::string error = style->finalize();
+	if(!error.empty())
+		Error("%s", error.c_str());
+	media->Npr_Style = style;
+}
+
+void Parser::Parse_Npr_Threshold(Media *media)
+{
+	std::shared_ptr<npr::MediaStyle> style = media->Npr_Style ? std::make_shared<npr::MediaStyle>(*media->Npr_Style)
+	                                                          : std::make_shared<npr::MediaStyle>();
+	npr::ThresholdStyle threshold;
+
+	Parse_Begin();
+	EXPECT
+		CASE(LEFT_SQUARE_TOKEN)
+		{
+			npr::ThresholdEntry entry;
+			entry.threshold = Parse_Float();
+			Parse_Comma();
+			entry.colour = Npr_ParseColour();
+			GET(RIGHT_SQUARE_TOKEN);
+			threshold.entries.push_back(entry);
+		}
+		END_CASE
+
+		OTHERWISE
+			if(Npr_TokenIs("crossing"))
+			{
+				Get_Token();
+				if(Npr_TokenIs("exact"))
+					threshold.crossing.method = npr::CrossingMethod::Exact;
+				else if(Npr_TokenIs("sampled"))
+				{
+					threshold.crossing.method = npr::CrossingMethod::Sampled;
+					const DBL n = Parse_Float();
+					if(!(n >= 1.0) || n != floor(n) || n > 1.0e6)
+						Error("npr_threshold: crossing sampled needs a whole number of samples from 1 to 1000000, not %g", n);
+					threshold.crossing.samples = (int)n;
+				}
+				else
+					Error("npr_threshold: crossing must be 'exact' or 'sampled N'");
+			}
+			else
+			{
+				UNGET
+				EXIT
+			}
+		END_CASE
+	END_EXPECT
+	Parse_End();
+
+	style->threshold = threshold;
+	Npr_FinishStyle(media, style);
+}
+
+void Parser::Parse_Npr_Strokes(Media *media)
+{
+	std::shared_ptr<npr::MediaStyle> style = media->Npr_Style ? std::make_shared<npr::MediaStyle>(*media->Npr_Style)
+	                                                          : std::make_shared<npr::MediaStyle>();
+	npr::StrokeMediaStyle strokes;
+
+	Parse_Begin();
+	EXPECT
+		CASE(LEFT_SQUARE_TOKEN)
+		{
+			npr::StrokeEntry entry;
+			entry.threshold = Parse_Float();
+			Parse_Comma();
+			const npr::Rgbft c = Npr_ParseColour();
+			entry.look.colour.red = c.red; entry.look.colour.green = c.green; entry.look.colour.blue = c.blue;
+			entry.look.colour.filter = c.filter; entry.look.colour.transmit = c.transmit;
+			GET(WIDTH_TOKEN);
+			entry.look.width = (float)Parse_Float();
+			GET(RIGHT_SQUARE_TOKEN);
+			strokes.entries.push_back(entry);
+		}
+		END_CASE
+
+		CASE(SPACING_TOKEN)
+			strokes.style.spacing = Parse_Float();
+		END_CASE
+
+		CASE(SEED_TOKEN)
+		{
+			const DBL seed = Parse_Float();
+			if(seed < 0.0 || seed > 4294967295.0 || seed != floor(seed))
+				Error("npr_strokes: seed must be a whole number from 0 to 4294967295, not %g", seed);
+			strokes.style.seed = (std::uint32_t)seed;
+		}
+		END_CASE
+
+		OTHERWISE
+			if(Npr_TokenIs("keep"))
+				strokes.style.keep = Parse_Float();
+			else if(Npr_TokenIs("coherent"))
+				strokes.style.coherent = Parse_Float() != 0.0;
+			else if(Npr_TokenIs("bend"))
+				strokes.style.bend = Parse_Float();
+			else if(Npr_TokenIs("close_bottom"))
+				strokes.style.closeBottom = Parse_Float() != 0.0;
+			else
+			{
+				UNGET
+				EXIT
+			}
+		END_CASE
+	END_EXPECT
+	Parse_End();
+
+	style->strokes = strokes;
+	Npr_FinishStyle(media, style);
+	sceneData->Npr_FramePass = true;
+}
+
+}

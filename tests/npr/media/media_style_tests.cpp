@@ -1,0 +1,144 @@
+// Specification of npr::MediaStyle (the npr blocks of a media) and of compositeOver.
+#include "npr/media_style.h"
+
+#include <gtest/gtest.h>
+
+namespace npr {
+namespace {
+
+ThresholdStyle thresholds(std::initializer_list<double> ts) {
+  ThresholdStyle s;
+  float grey = 0.2f;
+  for (double t : ts) {
+    ThresholdEntry e;
+    e.threshold = t;
+    e.colour.red = e.colour.green = e.colour.blue = grey;
+    grey += 0.2f;
+    s.entries.push_back(e);
+  }
+  return s;
+}
+
+StrokeMediaStyle strokes(std::initializer_list<double> ts) {
+  StrokeMediaStyle s;
+  for (double t : ts) {
+    StrokeEntry e;
+    e.threshold = t;
+    e.look.width = 1.5f;
+    s.entries.push_back(e);
+  }
+  return s;
+}
+
+TEST(MediaStyle, ThresholdsAloneMapEachMergedLevelToItself) {
+  MediaStyle m;
+  m.threshold = thresholds({0.1, 0.3, 0.5});
+  ASSERT_EQ(m.finalize(), "");
+  EXPECT_EQ(m.thresholds, (std::vector<double>{0.1, 0.3, 0.5}));
+  for (int k = 0; k <= 3; ++k) EXPECT_EQ(m.thresholdLevel(k), k);
+  for (int k = 0; k <= 3; ++k) EXPECT_EQ(m.strokeLevel(k), 0) << "no strokes block";
+}
+
+TEST(MediaStyle, BothBlocksShareOneSortedThresholdListAndKeepTheirOwnLevels) {
+  MediaStyle m;
+  m.threshold = thresholds({0.1, 0.4});
+  m.strokes = strokes({0.05, 0.4, 0.6});
+  ASSERT_EQ(m.finalize(), "");
+  EXPECT_EQ(m.thresholds, (std::vector<double>{0.05, 0.1, 0.4, 0.6}));
+  // merged levels 0..4 -> threshold levels / stroke levels reached
+  EXPECT_EQ(m.thresholdLevelOf, (std::vector<int>{0, 0, 1, 2, 2}));
+  EXPECT_EQ(m.strokeLevelOf, (std::vector<int>{0, 1, 1, 2, 3}));
+  EXPECT_EQ(m.strokes->style.levels.size(), 3u) << "stroke looks copied in entry order";
+}
+
+TEST(MediaStyle, UnsortedThresholdsAreRefusedNamingTheEntry) {
+  MediaStyle m;
+  m.threshold = thresholds({0.3, 0.2});
+  const std::string e = m.finalize();
+  EXPECT_NE(e.find("npr_threshold entry 2"), std::string::npos) << e;
+  EXPECT_NE(e.find("0.2"), std::string::npos) << e;
+}
+
+TEST(MediaStyle, EqualThresholdsAreRefused) {
+  MediaStyle m;
+  m.strokes = strokes({0.3, 0.3});
+  EXPECT_NE(m.finalize().find("npr_strokes entry 2"), std::string::npos);
+}
+
+TEST(MediaStyle, ABlockWithoutEntriesIsRefused) {
+  MediaStyle m;
+  m.strokes = StrokeMediaStyle{};
+  EXPECT_NE(m.finalize().find("npr_strokes needs at least one"), std::string::npos);
+}
+
+TEST(MediaStyle, ZeroOrNegativeStrokeWidthIsRefusedNamingTheEntry) {
+  for (float w : {0.0f, -1.0f}) {
+    MediaStyle m;
+    m.strokes = strokes({0.1, 0.2});
+    m.strokes->entries[1].look.width = w;
+    const std::string e = m.finalize();
+    EXPECT_NE(e.find("npr_strokes entry 2: width"), std::string::npos) << e;
+  }
+}
+
+TEST(MediaStyle, NonFiniteThresholdIsRefused) {
+  MediaStyle m;
+  m.threshold = thresholds({0.1, 1.0 / 0.0});
+  EXPECT_NE(m.finalize().find("not finite"), std::string::npos);
+}
+
+TEST(MediaStyle, MoreThanTheSupportedNumberOfLevelsIsRefused) {
+  MediaStyle m;
+  m.threshold = ThresholdStyle{};
+  for (int i = 0; i <= kMaxThresholdLevels; ++i) {
+    ThresholdEntry e;
+    e.threshold = 0.01 * (i + 1);
+    m.threshold->entries.push_back(e);
+  }
+  EXPECT_NE(m.finalize().find("at most"), std::string::npos);
+}
+
+TEST(MediaStyle, SampledCrossingCarriesItsSampleCount) {
+  MediaStyle m;
+  m.threshold = thresholds({0.2});
+  m.threshold->crossing.method = CrossingMethod::Sampled;
+  m.threshold->crossing.samples = 20;
+  ASSERT_EQ(m.finalize(), "");
+  EXPECT_EQ(m.crossing.method, CrossingMethod::Sampled);
+  EXPECT_EQ(m.crossing.samples, 20);
+}
+
+TEST(CompositeOver, AnOpaqueLevelHidesWhatIsBehind) {
+  Rgbft level{0.25f, 0.5f, 0.75f, 0, 0}, behind{1, 0, 1, 0, 1};
+  Rgbft out = compositeOver(level, behind);
+  EXPECT_FLOAT_EQ(out.red, 0.25f);
+  EXPECT_FLOAT_EQ(out.green, 0.5f);
+  EXPECT_FLOAT_EQ(out.blue, 0.75f);
+  EXPECT_FLOAT_EQ(out.transmit, 0.0f) << "an opaque level makes the pixel opaque";
+}
+
+TEST(CompositeOver, AFullyTransmittingLevelShowsWhatIsBehindUnchanged) {
+  Rgbft level{0.25f, 0.5f, 0.75f, 0, 1}, behind{0.1f, 0.2f, 0.3f, 0, 0.5f};
+  Rgbft out = compositeOver(level, behind);
+  EXPECT_FLOAT_EQ(out.red, 0.1f);
+  EXPECT_FLOAT_EQ(out.green, 0.2f);
+  EXPECT_FLOAT_EQ(out.blue, 0.3f);
+  EXPECT_FLOAT_EQ(out.transmit, 0.5f);
+}
+
+TEST(CompositeOver, FilterTintsWhatIsBehindByTheLevelColour) {
+  Rgbft level{0.5f, 1.0f, 0.0f, 1, 0}, behind{0.8f, 0.8f, 0.8f, 0, 0};
+  Rgbft out = compositeOver(level, behind);
+  EXPECT_FLOAT_EQ(out.red, 0.4f);
+  EXPECT_FLOAT_EQ(out.green, 0.8f);
+  EXPECT_FLOAT_EQ(out.blue, 0.0f);
+}
+
+TEST(CompositeOver, HalfTransmitMixesLevelAndBehindEqually) {
+  Rgbft level{1, 1, 1, 0, 0.5f}, behind{0, 0, 0, 0, 0};
+  Rgbft out = compositeOver(level, behind);
+  EXPECT_FLOAT_EQ(out.red, 0.5f);
+}
+
+}  // namespace
+}  // namespace npr

@@ -1,0 +1,33 @@
+// An analytic check of npr_threshold: the volume (tests/tools/make_volume cone) has density
+// d = 1 - 2r around the centre of its unit cube, scaled here to [-1, 1]^3, so level k (d >= Tk)
+// is a ball of radius 1 - Tk and an orthographic camera sees discs of that radius.
+// Declare Cone_File (default "cone.df3"), Cone_Interpolate (default 1) and Cone_Crossing
+// (0 exact, N > 0: sampled N) on the command line.
+#version 3.7;
+#ifndef (Cone_File) #declare Cone_File = "cone.df3"; #end
+#ifndef (Cone_Interpolate) #declare Cone_Interpolate = 1; #end
+#ifndef (Cone_Crossing) #declare Cone_Crossing = 0; #end
+#ifndef (Cone_Lights) #declare Cone_Lights = 0; #end
+
+camera { orthographic location <0, 0, -5> look_at <0, 0, 0> right x * 2.4 up y * 2.4 }
+background { rgb <0, 0, 0.5> }
+#for (I, 1, Cone_Lights)
+  light_source { <-10 + I, 10, -10> rgb 1 }
+#end
+
+box { 0, 1
+  pigment { rgbt 1 }
+  hollow
+  interior {
+    media {
+      npr_threshold {
+        [0.2 rgb 0.25]
+        [0.5 rgb 0.5]
+        [0.8 rgb 1.0]
+        #if (Cone_Crossing > 0) crossing sampled Cone_Crossing #else crossing exact #end
+      }
+      density { density_file df3 Cone_File interpolate Cone_Interpolate }
+    }
+  }
+  translate -0.5 scale 2
+}
