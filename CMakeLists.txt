@@ -32,8 +32,10 @@ include(cmake/Dependencies.cmake)
 add_subdirectory(npr)
 add_subdirectory(hfvox)
 
+include(cmake/Volumes.cmake)
 if(HFNPR_BUILD_POVRAY)
   include(cmake/PovRay.cmake)
+  include(cmake/Demo.cmake)
 endif()
 
 if(HFNPR_BUILD_TESTS)

@@ -60,6 +60,10 @@ else
   say "all Debian packages are installed"
 fi
 
+# Fetch and verify POV-Ray's source first, so that a failure stops here with its one-line
+# reason (the build would call the same script again; it does nothing once verified).
+third_party/fetch-povray.sh build/povray || exit 1
+
 jobs=$(nproc 2>/dev/null || echo 2)
 say "configuring and building (cmake -B build; cmake --build build -j$jobs)"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null || die "cmake configure failed"

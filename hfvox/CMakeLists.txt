@@ -13,12 +13,21 @@ add_library(hfvox_core STATIC ${HFVOX_LIB_SOURCES})
 target_include_directories(hfvox_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(hfvox_core PUBLIC Threads::Threads PRIVATE hfnpr::sleef)
+target_link_libraries(hfvox_core PUBLIC Threads::Threads npr ${CMAKE_DL_LIBS} PRIVATE hfnpr::sleef OpenVDB::openvdb)
+# Slice images go through OpenImageIO, whose ~260 shared libraries take longer to load than a
+# 200^3 voxelize: they live in a module that hfvox loads only for `slice` and `stack`
+# (src/volume/slice_image_io.h).
+add_library(hfvox_images MODULE src/volume/images/slice_image_io.cpp src/volume/atomic_output.cpp)
+target_include_directories(hfvox_images PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(hfvox_images PRIVATE npr OpenImageIO::OpenImageIO)
+set_target_properties(hfvox_images PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+target_compile_definitions(hfvox_core PRIVATE HFVOX_IMAGES_MODULE_PATH="$<TARGET_FILE:hfvox_images>")
+add_dependencies(hfvox_core hfvox_images)
 target_compile_options(hfvox_core PRIVATE -Wall -Wextra)
 
 file(GLOB HFVOX_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(hfvox ${HFVOX_CLI_SOURCES})
 target_include_directories(hfvox PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(hfvox PRIVATE hfvox_core npr OpenImageIO::OpenImageIO)
+target_link_libraries(hfvox PRIVATE hfvox_core npr)
 target_compile_definitions(hfvox PRIVATE HFVOX_VERSION="${PROJECT_VERSION}")
 target_compile_options(hfvox PRIVATE -Wall -Wextra)

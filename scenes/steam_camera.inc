@@ -3,8 +3,8 @@
 // around the plume for the animation of section 5.3.
 #ifndef (Steam_Camera_Angle) #declare Steam_Camera_Angle = 0; #end
 camera {
-  location <0, 0, -26>
-  look_at <0, 0, 0>
-  angle 40
+  location <0, 0.5, -36>
+  look_at <0, 0.5, 0>
+  angle 32
   rotate y * Steam_Camera_Angle
 }

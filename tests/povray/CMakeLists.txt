@@ -23,6 +23,10 @@ add_test(NAME povray.fetch_stops_on_a_checksum_mismatch_with_one_line
           ${CMAKE_SOURCE_DIR}/third_party/fetch-povray.sh ${HFNPR_POVRAY_DIR}/download)
 set_tests_properties(povray.fetch_stops_on_a_checksum_mismatch_with_one_line PROPERTIES LABELS "povray")
 
+add_test(NAME povray.fetch_stops_with_one_line_when_apt_cannot_fetch
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fetch_failure.sh ${CMAKE_SOURCE_DIR}/third_party/fetch-povray.sh)
+set_tests_properties(povray.fetch_stops_with_one_line_when_apt_cannot_fetch PROPERTIES LABELS "povray")
+
 add_test(NAME povray.version_banner_says_patched
   COMMAND sh -c "${HFNPR_POVRAY_BIN} --version 2>&1 | grep -q 'patched by hfnpr'")
 set_tests_properties(povray.version_banner_says_patched PROPERTIES LABELS "povray")
@@ -35,12 +39,89 @@ set(PARITY_SCENES
   interior/media/hollow1.pov
   objects/blob.pov
   textures/patterns/granite.pov
-  textures/patterns/densfile.pov)
+  textures/patterns/densfile.pov
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenes/stock_df3_media.pov)
 foreach(scene IN LISTS PARITY_SCENES)
   get_filename_component(name ${scene} NAME_WE)
+  if(IS_ABSOLUTE ${scene})
+    set(scene_path ${scene})
+  else()
+    set(scene_path ${PARITY_SCENES_DIR}/${scene})
+  endif()
   add_test(NAME parity.stock_scene_${name}_renders_identically
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_parity.sh ${HFNPR_POVRAY_BIN} ${STOCK_POVRAY}
-            $<TARGET_FILE:imgcmp> ${PARITY_SCENES_DIR}/${scene} ${POVRAY_TEST_OUT}/parity
+            $<TARGET_FILE:imgcmp> ${scene_path} ${POVRAY_TEST_OUT}/parity
             +W160 +H120 +A0.3)
   set_tests_properties(parity.stock_scene_${name}_renders_identically PROPERTIES LABELS "povray;parity")
 endforeach()
+
+# npr_threshold on the analytic cone volume: every level's disc has the closed-form radius.
+set(CONE_SCENES ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
+foreach(format float stock8 stock16 text)
+  foreach(interp 0 1 2)
+    set(name threshold.cone_${format}_interpolate${interp}_exact_levels_have_closed_form_radii)
+    # nearest (interpolate 0) steps by a voxel: 64 voxels over 2 units is 3.75 px at 100 px/unit
+    if(interp EQUAL 0)
+      set(tol 2.0)
+    else()
+      set(tol 0.75)
+    endif()
+    add_test(NAME ${name}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threshold_cone.sh ${HFNPR_POVRAY_BIN}
+              $<TARGET_FILE:make_volume> $<TARGET_FILE:imglevels> ${CONE_SCENES}
+              ${POVRAY_TEST_OUT}/${name} ${format} ${interp} 0 ${tol})
+    set_tests_properties(${name} PROPERTIES LABELS "povray;threshold")
+  endforeach()
+endforeach()
+add_test(NAME threshold.cone_sampled_20_levels_are_close_to_closed_form
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threshold_cone.sh ${HFNPR_POVRAY_BIN}
+          $<TARGET_FILE:make_volume> $<TARGET_FILE:imglevels> ${CONE_SCENES}
+          ${POVRAY_TEST_OUT}/cone_sampled20 float 1 20 3.0)
+set_tests_properties(threshold.cone_sampled_20_levels_are_close_to_closed_form PROPERTIES LABELS "povray;threshold")
+
+# A cartoon media does not depend on what it does not show: lights, scattering, emission.
+add_test(NAME threshold.cartoon_ignores_lights_and_scattering
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/same_picture.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
+          $<TARGET_FILE:imgcmp> ${CONE_SCENES}/cone_threshold.pov ${POVRAY_TEST_OUT}/cartoon_ignores
+          "Declare=Cone_Lights=0" "Declare=Cone_Lights=4 Declare=Cone_Scattering=1")
+set_tests_properties(threshold.cartoon_ignores_lights_and_scattering PROPERTIES LABELS "povray;threshold")
+
+# Deterministic at any thread count and with anti-aliasing.
+add_test(NAME threshold.cartoon_is_the_same_at_one_and_two_threads_with_antialiasing
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/same_picture.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
+          $<TARGET_FILE:imgcmp> ${CONE_SCENES}/cone_threshold.pov ${POVRAY_TEST_OUT}/cartoon_threads
+          "+WT1 +A0.1" "+WT2 +A0.1")
+set_tests_properties(threshold.cartoon_is_the_same_at_one_and_two_threads_with_antialiasing PROPERTIES LABELS "povray;threshold")
+
+# npr_strokes on the analytic cone: strokes lie on the level circles, all round, nothing else.
+add_test(NAME strokes.cone_strokes_lie_on_the_level_contours
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/strokes_cone.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
+          $<TARGET_FILE:imgdark> ${CONE_SCENES} ${POVRAY_TEST_OUT}/strokes_cone)
+set_tests_properties(strokes.cone_strokes_lie_on_the_level_contours PROPERTIES LABELS "povray;strokes")
+add_test(NAME strokes.cone_strokes_are_drawn_with_antialiasing_and_four_threads_too
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/strokes_cone.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
+          $<TARGET_FILE:imgdark> ${CONE_SCENES} ${POVRAY_TEST_OUT}/strokes_cone_aa +A0.1 +WT4)
+set_tests_properties(strokes.cone_strokes_are_drawn_with_antialiasing_and_four_threads_too PROPERTIES LABELS "povray;strokes")
+add_test(NAME strokes.the_same_scene_and_seed_give_the_same_image_at_any_thread_count
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/same_picture.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
+          $<TARGET_FILE:imgcmp> ${CONE_SCENES}/cone_strokes.pov ${POVRAY_TEST_OUT}/strokes_threads
+          "+WT1" "+WT3")
+set_tests_properties(strokes.the_same_scene_and_seed_give_the_same_image_at_any_thread_count PROPERTIES LABELS "povray;strokes")
+
+# The thesis's figures from their hfvox-made volumes, against golden images.
+function(hfnpr_golden_test name scene volume)
+  add_test(NAME image.${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_golden.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:imgcmp>
+            ${CMAKE_SOURCE_DIR}/scenes/${scene} ${CMAKE_CURRENT_SOURCE_DIR}/golden/${name}.png
+            ${POVRAY_TEST_OUT}/golden ${HFNPR_VOLUMES_DIR} +W160 +H120 ${ARGN})
+  set_tests_properties(image.${name} PROPERTIES LABELS "povray;image")
+endfunction()
+hfnpr_golden_test(steam_threshold steam_threshold.pov steam)
+hfnpr_golden_test(thinsmoke thinsmoke.pov thinsmoke)
+hfnpr_golden_test(cylinder cylinder.pov cylinder_smooth)
+hfnpr_golden_test(steam_strokes steam_strokes.pov steam)
+hfnpr_golden_test(steam_strokes_with_bands steam_strokes.pov steam Declare=Steam_Bands=1)
+hfnpr_golden_test(two_plumes two_plumes.pov steam)
+# The realistic steam of Figure 12a (stock media, emission only: the thesis settings take
+# half an hour at this size and are measured by bench/render instead).
+hfnpr_golden_test(steam_realistic_emission steam_realistic.pov steam Declare=Steam_Emission_Only=1)

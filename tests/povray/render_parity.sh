@@ -13,7 +13,7 @@ mkdir -p "$outdir"
 outdir=$(cd "$outdir" && pwd)
 name=$(basename "$scene" .pov)
 cd "$(dirname "$scene")"
-common=(+I"$(basename "$scene")" -D -P +FN8 +MB3 +WT2 -GA "$@")
+common=(+I"$(basename "$scene")" -D -P +FN8 +MB3 +WT2 "$@")
 for which in ours stock; do
   bin=$ours; [ "$which" = stock ] && bin=$stock
   if ! "$bin" "${common[@]}" +O"$outdir/$name.$which.png" >"$outdir/$name.$which.log" 2>&1; then

@@ -12,3 +12,8 @@ set_target_properties(make_volume PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BI
 add_executable(imglevels imglevels.cpp)
 target_link_libraries(imglevels PRIVATE OpenImageIO::OpenImageIO)
 set_target_properties(imglevels PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+
+# The dark pixels of an image (where strokes were drawn).
+add_executable(imgdark imgdark.cpp)
+target_link_libraries(imgdark PRIVATE OpenImageIO::OpenImageIO)
+set_target_properties(imgdark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)

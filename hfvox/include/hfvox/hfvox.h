@@ -7,6 +7,14 @@
 //   hfvox::Model m = hfvox::Model::compile(source, "steam.hf", opt);
 //   auto ev = m.make_evaluator();         // per-thread scratch memory
 //   ev->evaluate(coords, n, out, errors); // coords: x[1..dim] of n points, SoA
+//
+// The language and its numbers are the original HyperFun interpreter's (EPS = 1e-6 in
+// divisions, powers and conditions; see src/eval/kernels.h for each operation). Differences,
+// on purpose: sign(v) is -1 for v < 0 (the original's code returns 1 for every v); array
+// literals may hold expressions, not only numbers; a run-time error does not stop the point:
+// it is flagged, the failing operation gives 0, and the point's outputs stay finite. Only the
+// outputs asked for are computed (when optimizing), so errors in statements they do not
+// depend on are not flagged.
 #pragma once
 
 #include <cstdint>
@@ -56,7 +64,7 @@ struct CompileOptions {
   bool optimize = true;         // constant folding, CSE and dead-code elimination
 };
 
-// Parse and check a file; list its objects (for `hfvox check`).
+// Parse a file and list its objects (for `hfvox check`); throws CompileError.
 std::vector<ObjectInfo> list_objects(std::string_view source, const std::string& file_name);
 
 struct TapeStats {

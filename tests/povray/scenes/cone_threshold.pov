@@ -8,6 +8,7 @@
 #ifndef (Cone_Interpolate) #declare Cone_Interpolate = 1; #end
 #ifndef (Cone_Crossing) #declare Cone_Crossing = 0; #end
 #ifndef (Cone_Lights) #declare Cone_Lights = 0; #end
+#ifndef (Cone_Scattering) #declare Cone_Scattering = 0; #end
 
 camera { orthographic location <0, 0, -5> look_at <0, 0, 0> right x * 2.4 up y * 2.4 }
 background { rgb <0, 0, 0.5> }
@@ -20,6 +21,9 @@ box { 0, 1
   hollow
   interior {
     media {
+      #if (Cone_Scattering)  // an npr media ignores what it does not show
+        emission 0.5 absorption 0.2 scattering { 1, 0.5 } intervals 10 samples 5, 5
+      #end
       npr_threshold {
         [0.2 rgb 0.25]
         [0.5 rgb 0.5]

@@ -7,6 +7,9 @@
 // the front end again, as ordinary pixel blocks: the front end, the display and every output
 // format see strokes like any traced pixel.
 
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <vector>
 
@@ -40,10 +43,18 @@ static void Npr_StorePixels(ViewData& viewData, const POVRect& rect, const vecto
 	viewData.Npr_Frame->storePixels(rect.left, rect.top, rect.right, rect.bottom, &rgbft[0]);
 }
 
-// After all blocks: strokes, then the render area sent again in strips of rows.
+// After all blocks: strokes, then the render area sent again in strips of rows. With the
+// environment variable HFNPR_STATS set, the pass prints its time on stderr (benchmarks).
 static void Npr_FramePass(ViewData& viewData, TaskQueue&)
 {
-	if(!viewData.Npr_Frame || !viewData.Npr_Frame->applyPass())
+	if(!viewData.Npr_Frame)
+		return;
+	const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+	const bool drew = viewData.Npr_Frame->applyPass();
+	if(std::getenv("HFNPR_STATS") != NULL)
+		std::fprintf(stderr, "hfnpr: stroke pass %.3f ms\n",
+		             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+	if(!drew)
 		return;
 	const npr::FrameRecord& frame = *viewData.Npr_Frame;
 	const POVRect& area = viewData.GetRenderArea();

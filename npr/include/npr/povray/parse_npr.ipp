@@ -22,7 +22,8 @@
 //
 // The keywords inside the blocks (crossing, exact, sampled, keep, coherent, bend,
 // close_bottom) are read as words, not reserved, so scenes that use them as identifiers
-// elsewhere keep working; width, spacing and seed are POV-Ray's own reserved words.
+// elsewhere keep working; width, spacing and seed are POV-Ray's own reserved words (seed a
+// float function), matched by their spelling too.
 
 #include <memory>
 #include <string>
@@ -122,28 +123,26 @@ void Parser::Parse_Npr_Strokes(Media *media)
 			const npr::Rgbft c = Npr_ParseColour();
 			entry.look.colour.red = c.red; entry.look.colour.green = c.green; entry.look.colour.blue = c.blue;
 			entry.look.colour.filter = c.filter; entry.look.colour.transmit = c.transmit;
-			GET(WIDTH_TOKEN);
+			Get_Token();
+			if(!Npr_TokenIs("width"))
+				Error("npr_strokes entry %d: expected 'width W' after the colour", (int)strokes.entries.size() + 1);
 			entry.look.width = (float)Parse_Float();
 			GET(RIGHT_SQUARE_TOKEN);
 			strokes.entries.push_back(entry);
 		}
 		END_CASE
 
-		CASE(SPACING_TOKEN)
-			strokes.style.spacing = Parse_Float();
-		END_CASE
-
-		CASE(SEED_TOKEN)
-		{
-			const DBL seed = Parse_Float();
-			if(seed < 0.0 || seed > 4294967295.0 || seed != floor(seed))
-				Error("npr_strokes: seed must be a whole number from 0 to 4294967295, not %g", seed);
-			strokes.style.seed = (std::uint32_t)seed;
-		}
-		END_CASE
-
 		OTHERWISE
-			if(Npr_TokenIs("keep"))
+			if(Npr_TokenIs("spacing"))
+				strokes.style.spacing = Parse_Float();
+			else if(Npr_TokenIs("seed"))
+			{
+				const DBL seed = Parse_Float();
+				if(seed < 0.0 || seed > 4294967295.0 || seed != floor(seed))
+					Error("npr_strokes: seed must be a whole number from 0 to 4294967295, not %g", seed);
+				strokes.style.seed = (std::uint32_t)seed;
+			}
+			else if(Npr_TokenIs("keep"))
 				strokes.style.keep = Parse_Float();
 			else if(Npr_TokenIs("coherent"))
 				strokes.style.coherent = Parse_Float() != 0.0;

@@ -1,0 +1,5 @@
+# Benchmarks
+add_subdirectory(strokes)
+add_subdirectory(npr)
+add_subdirectory(interp)
+add_subdirectory(voxelize)

@@ -1,0 +1,196 @@
+// steam.hf (Mizota 2006, Figure 9) sampled on a regular grid over [-8, 8]^3, as hfvox voxelize
+// does: s[1] at every voxel centre... here at the grid's vertices i * 16 / (N - 1) - 8.
+//
+//   bench_interp                         # 200^3 grid, prints ns per voxel and the ratios
+//   HFVOX_BENCH_GRID=100 bench_interp    # another grid size
+//
+// Bars (issue 3): interpreter, one thread, at most 1.5x the hand-written function; two threads
+// at least 1.8x as fast as one.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <ctime>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "hfvox/hfvox.h"
+#include "lib/library.h"
+#include "lib/noise.h"
+
+namespace {
+
+int grid() {
+  const char* g = std::getenv("HFVOX_BENCH_GRID");
+  int n = g ? std::atoi(g) : 200;
+  return n >= 2 ? n : 200;
+}
+
+double coord(int i, int n) { return -8.0 + 16.0 * i / (n - 1); }
+
+std::string steam_source() {
+  std::ifstream in(HFVOX_MODELS_DIR "/steam.hf");
+  if (!in) throw std::runtime_error(HFVOX_MODELS_DIR "/steam.hf: cannot open");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+const hfvox::Model& steam_model() {
+  static const hfvox::Model m = [] {
+    hfvox::CompileOptions opt;
+    opt.outputs.f = false;
+    opt.outputs.s = {1};
+    return hfvox::Model::compile(steam_source(), "steam.hf", opt);
+  }();
+  return m;
+}
+
+// z-slices [z0, z1) of the grid through the interpreter; returns a checksum.
+double interpret_slices(int n, int z0, int z1) {
+  auto ev = steam_model().make_evaluator();
+  const int plane = n * n;
+  std::vector<double> coords(3 * static_cast<size_t>(plane)), out(plane);
+  std::vector<std::uint32_t> err(plane);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      coords[j * n + i] = coord(i, n);
+      coords[plane + j * n + i] = coord(j, n);
+    }
+  double sum = 0;
+  for (int k = z0; k < z1; ++k) {
+    std::fill(coords.begin() + 2 * plane, coords.end(), coord(k, n));
+    ev->evaluate(coords.data(), plane, out.data(), err.data());
+    for (double v : out) sum += v;
+  }
+  return sum;
+}
+
+// The same model written by hand: the library's hfConvCurve and hfA_Turbulence, the
+// R-intersection, the thinning with height.
+struct HandSteam {
+  const hfvox::lib::Function* conv = hfvox::lib::find_function("hfconvcurve");
+  const hfvox::lib::Function* turb = hfvox::lib::find_function("hfa_turbulence");
+  hfvox::lib::NoiseTables noise{hfvox::lib::NoiseTables::kDefaultSeed};
+  double vertex[30] = {0, -6, 0, 0, -5, 0, 0, -4, 0, 0, -2, 0, 0, -0.0, 0,
+                       0, 2,  0, 0, 4,  0, 0, 6,  0, 0, 8,  0, 0, 10,  0};
+  double sval[9] = {1.5, 1.5, 1.5, 1.5, 1.5, 1.5, 1.5, 1.5, 1.5};
+
+  double operator()(double x, double y, double z, hfvox::lib::CallContext& ctx) {
+    double p[3] = {x, y, z}, xt[3] = {x, y, z}, t = 0.1, freq = 1.5;
+    hfvox::lib::ArrayRef c[4] = {{xt, 3}, {vertex, 30}, {sval, 9}, {&t, 1}};
+    double smoke = conv->fn(c, 4, ctx);
+    hfvox::lib::ArrayRef a[2] = {{p, 3}, {&freq, 1}};
+    double noise = turb->fn(a, 2, ctx);
+    double s = smoke + noise - std::sqrt(smoke * smoke + noise * noise);
+    if (y > -6) s = s * (1 - (y + 6) * 0.05);
+    return s;
+  }
+};
+
+double hand_slices(int n, int z0, int z1) {
+  HandSteam steam;
+  hfvox::lib::CallContext ctx(&steam.noise);
+  double sum = 0;
+  for (int k = z0; k < z1; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) sum += steam(coord(i, n), coord(j, n), coord(k, n), ctx);
+  return sum;
+}
+
+double process_cpu_seconds() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+template <double (*Slices)(int, int, int)>
+void run(benchmark::State& state) {
+  const int n = grid();
+  const int threads = static_cast<int>(state.range(0));
+  double sum = 0;
+  double cpu0 = process_cpu_seconds();
+  for (auto _ : state) {
+    std::vector<std::thread> pool;
+    std::vector<double> part(threads);
+    for (int t = 0; t < threads; ++t)
+      pool.emplace_back([&, t] { part[t] = Slices(n, n * t / threads, n * (t + 1) / threads); });
+    for (auto& th : pool) th.join();
+    for (double p : part) sum += p;
+  }
+  benchmark::DoNotOptimize(sum);
+  const double voxels = static_cast<double>(n) * n * n;
+  // CPU time of all threads per voxel: on a loaded machine the wall-clock speed-up of two
+  // threads is bounded by the cores other processes leave; equal CPU time per voxel for one
+  // and two threads means the threads themselves add no work (no contention).
+  state.counters["cpu_ns_per_voxel"] = (process_cpu_seconds() - cpu0) * 1e9 / (voxels * state.iterations());
+  state.counters["ns_per_voxel"] =
+      benchmark::Counter(voxels * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.SetLabel(std::to_string(n) + "^3 grid, " + std::to_string(threads) + " thread" + (threads > 1 ? "s" : ""));
+}
+
+void BM_SteamInterpreter(benchmark::State& s) { run<interpret_slices>(s); }
+void BM_SteamHandWritten(benchmark::State& s) { run<hand_slices>(s); }
+
+BENCHMARK(BM_SteamInterpreter)->Arg(1)->Arg(2)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SteamHandWritten)->Arg(1)->Arg(2)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// Collects ns per voxel of each run to print the ratios at the end.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& r : runs) {
+      auto it = r.counters.find("ns_per_voxel");
+      if (it != r.counters.end()) ns[r.benchmark_name()] = it->second.value;
+      it = r.counters.find("cpu_ns_per_voxel");
+      if (it != r.counters.end()) cpu[r.benchmark_name()] = it->second.value;
+    }
+  }
+  std::map<std::string, double> ns, cpu;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  RatioReporter rep;
+  benchmark::RunSpecifiedBenchmarks(&rep);
+  auto get = [&](const char* k) {
+    auto it = rep.ns.find(k);
+    return it == rep.ns.end() ? 0.0 : it->second;
+  };
+  double i1 = get("BM_SteamInterpreter/1/iterations:1/real_time");
+  double i2 = get("BM_SteamInterpreter/2/iterations:1/real_time");
+  double h1 = get("BM_SteamHandWritten/1/iterations:1/real_time");
+  double h2 = get("BM_SteamHandWritten/2/iterations:1/real_time");
+  std::printf("\nsteam.hf, %d^3 grid:\n", grid());
+  if (i1 > 0) std::printf("  interpreter, 1 thread:   %8.1f ns per voxel\n", i1);
+  if (i2 > 0) std::printf("  interpreter, 2 threads:  %8.1f ns per voxel\n", i2);
+  if (h1 > 0) std::printf("  hand-written, 1 thread:  %8.1f ns per voxel\n", h1);
+  if (h2 > 0) std::printf("  hand-written, 2 threads: %8.1f ns per voxel (the machine's own 2-thread speed-up: %.3f)\n", h2, h1 / h2);
+  if (i1 > 0 && h1 > 0) std::printf("  interpreter / hand-written (1 thread): %.3f  (bar: <= 1.5)\n", i1 / h1);
+  if (i1 > 0 && i2 > 0) std::printf("  speed-up with 2 threads:               %.3f  (bar: >= 1.8)\n", i1 / i2);
+  const double c1 = rep.cpu["BM_SteamInterpreter/1/iterations:1/real_time"];
+  const double c2 = rep.cpu["BM_SteamInterpreter/2/iterations:1/real_time"];
+  if (c1 > 0 && c2 > 0)
+    std::printf("  CPU time per voxel, 2 threads / 1:     %.3f  (1.0: the threads add no work; the\n"
+                "                                         wall-clock speed-up then reaches the free cores)\n",
+                c2 / c1);
+  std::printf("  load average when done: %s", [] {
+    static char buf[64] = "?\n";
+    if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+      if (!std::fgets(buf, sizeof buf, f)) buf[0] = 0;
+      std::fclose(f);
+    }
+    return buf;
+  }());
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,118 @@
+// hfvox info FILE: what a volume file holds (stock or extended DF3, OpenVDB), and what is
+// wrong with a damaged one.
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "command.h"
+#include "npr/df3.h"
+#include "options.h"
+#include "volume/vdb_file.h"
+#include "volume/volume_statistics.h"
+
+namespace hfvox::cli {
+namespace {
+
+const char* kHelp =
+    "usage: hfvox info FILE...\n\n"
+    "Prints each volume file's kind, header, size and density statistics: stock DF3, extended DF3\n"
+    "(shared/formats/df3-extended.md) or OpenVDB. A damaged file gets a message saying what is\n"
+    "wrong with it and the exit code 1.\n";
+
+const char* type_text(npr::SampleType t, npr::Df3Kind k) {
+  switch (t) {
+    case npr::SampleType::UInt8: return k == npr::Df3Kind::Stock ? "8-bit unsigned" : "Char (8-bit unsigned)";
+    case npr::SampleType::UInt16: return k == npr::Df3Kind::Stock ? "16-bit unsigned" : "Int (16-bit unsigned)";
+    case npr::SampleType::UInt32: return "32-bit unsigned";
+    case npr::SampleType::Float32: return "Float (32-bit IEEE)";
+  }
+  return "?";
+}
+
+void print_df3(const std::string& path, const std::vector<char>& head, std::uint64_t size) {
+  const npr::Df3Header h = npr::readDf3Header(head.data(), head.size(), size, path);
+  const npr::Df3Format& f = h.format;
+  const bool stock = f.kind == npr::Df3Kind::Stock;
+  std::printf("%s: %s DF3, %llu bytes\n", path.c_str(), stock ? "stock" : "extended",
+              static_cast<unsigned long long>(size));
+  std::printf("  size        %d x %d x %d = %llu samples\n", h.nx, h.ny, h.nz,
+              static_cast<unsigned long long>(std::uint64_t(h.nx) * h.ny * h.nz));
+  std::printf("  samples     %s%s\n", type_text(f.type, f.kind), stock ? ", big-endian" : "");
+  if (!stock) {
+    const bool text = f.encoding == npr::Df3Encoding::Text;
+    std::printf("  [Format]    %s\n", text ? "Text" : "Binary");
+    if (!text) std::printf("  [Endian]    %s\n", f.endian == npr::Endian::Little ? "Little" : "Big");
+    std::printf("  [Cyclic]    %s\n", f.cyclic ? "On" : "Off");
+  }
+  std::printf("  data at     byte %zu\n", h.dataOffset);
+  std::printf("  positions   %s\n", stock ? "stock lookup: vertex-centred (i/N) for interpolate 1 and 2, voxel-centred "
+                                          "for interpolate 0"
+                                        : "voxel-centred ((i+0.5)/N) in every interpolation mode");
+  const npr::Volume v = npr::readDf3File(path);
+  const volume::VolumeStatistics s = volume::volume_statistics(v);
+  std::printf("  density     min %.9g  max %.9g  mean %.9g  stddev %.9g\n", s.min, s.max, s.mean, s.stddev);
+  std::printf("  zeros       %llu (%.2f%%), ones %llu", static_cast<unsigned long long>(s.zeros),
+              100.0 * double(s.zeros) / double(s.samples), static_cast<unsigned long long>(s.ones));
+  if (s.outside_unit) std::printf(", outside [0,1]: %llu", static_cast<unsigned long long>(s.outside_unit));
+  std::printf("\n");
+}
+
+void print_vdb(const std::string& path, std::uint64_t size) {
+  const std::vector<volume::VdbGridSummary> grids = volume::read_vdb_summary(path);
+  std::printf("%s: OpenVDB, %llu bytes, %zu grid%s\n", path.c_str(), static_cast<unsigned long long>(size),
+              grids.size(), grids.size() == 1 ? "" : "s");
+  for (const auto& g : grids) {
+    std::printf("  grid '%s'  %s, class %s\n", g.name.c_str(), g.type.c_str(), g.grid_class.c_str());
+    std::printf("    voxel size    %.9g, %.9g, %.9g\n", g.voxel_size[0], g.voxel_size[1], g.voxel_size[2]);
+    std::printf("    voxel (0,0,0) centred at %.9g, %.9g, %.9g\n", g.first_voxel_centre[0], g.first_voxel_centre[1],
+                g.first_voxel_centre[2]);
+    std::printf("    active        %zu voxels", g.active_voxels);
+    if (g.active_voxels)
+      std::printf(" in index [%d,%d,%d]..[%d,%d,%d]; min %.9g max %.9g mean %.9g", g.index_min[0], g.index_min[1],
+                  g.index_min[2], g.index_max[0], g.index_max[1], g.index_max[2], g.min, g.max, g.mean);
+    std::printf("\n");
+  }
+}
+
+int run_info(const std::vector<std::string>& args) {
+  std::vector<std::string> files;
+  for (const std::string& a : args) {
+    if (a == "--help" || a == "-h") {
+      std::printf("%s", kHelp);
+      return 0;
+    }
+    if (a.rfind("-", 0) == 0 && a.size() > 1) throw UsageError("unknown option '" + a + "'");
+    files.push_back(a);
+  }
+  if (files.empty()) throw UsageError("no file given");
+  int rc = 0;
+  for (const std::string& path : files) {
+    try {
+      struct stat st {};
+      std::ifstream in(path, std::ios::binary);
+      if (!in || ::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
+        throw std::runtime_error(path + ": cannot open the file");
+      std::vector<char> head(4096 + 64);
+      in.read(head.data(), std::streamsize(head.size()));
+      head.resize(static_cast<std::size_t>(in.gcount()));
+      if (volume::looks_like_vdb(head.data(), head.size()))
+        print_vdb(path, std::uint64_t(st.st_size));
+      else
+        print_df3(path, head, std::uint64_t(st.st_size));
+    } catch (const std::exception& e) {
+      std::fflush(stdout);
+      std::fprintf(stderr, "hfvox info: %s\n", e.what());
+      rc = 1;
+    }
+  }
+  return rc;
+}
+
+}  // namespace
+
+HFVOX_COMMAND(info, "describe a volume file (stock/extended DF3, VDB) and check it", run_info);
+
+}  // namespace hfvox::cli

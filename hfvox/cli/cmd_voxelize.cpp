@@ -1,0 +1,171 @@
+// hfvox voxelize MODEL.hf -o OUT.df3 --res N --bbox x0,y0,z0,x1,y1,z1: a model sampled into a
+// volume file (stock or extended DF3, or OpenVDB) plus OUT.inc for POV-Ray scenes.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "command.h"
+#include "npr/df3.h"
+#include "options.h"
+#include "volume/atomic_output.h"
+#include "volume/pov_include.h"
+#include "volume/vdb_file.h"
+#include "volume/volume_format.h"
+#include "volume/voxelizer.h"
+#include "volume_options.h"
+
+namespace hfvox::cli {
+namespace {
+
+const char* kHelp =
+    "usage: hfvox voxelize MODEL.hf -o OUT.df3 --res N|NX,NY,NZ --bbox x0,y0,z0,x1,y1,z1 [options]\n\n"
+    "Samples the model on a grid over the bbox and writes a volume file, plus OUT.inc (DF3 formats),\n"
+    "a POV-Ray include declaring NAME_File, NAME_Min, NAME_Max, NAME_Resolution and NAME_Transform\n"
+    "(NAME: OUT's base name), so that\n"
+    "    box { 0, 1 hollow interior { media { density { density_file df3 NAME_File } } }\n"
+    "          transform NAME_Transform }\n"
+    "puts the volume where it was modelled. Sample positions follow the renderer's lookup:\n"
+    "  stock DF3 (df3-8, df3-16, df3-32): vertex-centred, sample i at x0 + i/N (x1-x0), where stock\n"
+    "    POV-Ray looks samples up for interpolate 1 and 2 (interpolate 0 sees them half a voxel off)\n"
+    "  extended DF3 (df3-float, df3-text) and vdb: voxel-centred, sample i at x0 + (i+0.5)/N (x1-x0)\n\n"
+    "options:\n"
+    "  -o OUT            the output file (written under a temporary name, renamed when complete)\n"
+    "  --res N | NX,NY,NZ  samples per axis (1..65535)\n"
+    "  --bbox x0,y0,z0,x1,y1,z1  the sampled box in model coordinates\n"
+    "  --format F        df3-8 (default), df3-16, df3-32: stock DF3, unsigned big-endian;\n"
+    "                    df3-float: extended DF3, Binary Float, Little endian, Cyclic Off;\n"
+    "                    df3-text: extended DF3, Text Float, Cyclic Off;\n"
+    "                    vdb: OpenVDB FloatGrid 'density', voxel centres at the samples\n"
+    "  --frames F        a time series: OUT_0000 ... OUT_{F-1} at times T0 + i (T1-T0)/(F-1), one\n"
+    "                    OUT.inc (adds NAME_Frames, NAME_Time_Range, macro NAME_File_At(I))\n"
+    "  --time-range T0,T1  the times of the series (default 0,1)\n"
+    "Time is x[4] of a 4-D object; for a 3-D object it goes into a[K] with --time-param K.\n"
+    "Exit codes: 0 done (run-time errors of the model are counted in the summary), 1 failure while\n"
+    "writing, 2 bad arguments or an unusable model (nothing written).\n\n";
+
+int run_voxelize(const std::vector<std::string>& args) {
+  ArgReader r(args);
+  CompileOptions copt;
+  SamplingOptions sopt;
+  std::string model_path, out_path, res_text, bbox_text;
+  volume::VolumeFormat format = volume::VolumeFormat::Df3_8;
+  int frames = 0;
+  double t0 = 0.0, t1 = 1.0;
+  bool time_range_given = false;
+  while (!r.done()) {
+    std::string a = r.next();
+    if (a == "--help" || a == "-h") {
+      std::printf("%s%s%s", kHelp, kSamplingOptionsHelp, kModelOptionsHelp);
+      return 0;
+    }
+    if (model_option(a, r, copt) || sampling_option(a, r, sopt)) continue;
+    if (a == "-o" || a == "--output") {
+      out_path = r.value(a);
+    } else if (a == "--res") {
+      res_text = r.value(a);
+    } else if (a == "--bbox" || a == "-b") {
+      bbox_text = r.value(a);
+    } else if (a == "--format") {
+      const std::string f = r.value(a);
+      auto parsed = volume::parse_volume_format(f);
+      if (!parsed) throw UsageError("--format: unknown format '" + f + "' (known: " + volume::kVolumeFormatNames + ")");
+      format = *parsed;
+    } else if (a == "--frames") {
+      frames = static_cast<int>(parse_int(r.value(a), "--frames", 1, 9999));
+    } else if (a == "--time-range") {
+      const std::vector<double> v = parse_double_list(r.value(a), "--time-range");
+      if (v.size() != 2) throw UsageError("--time-range: expected T0,T1");
+      t0 = v[0];
+      t1 = v[1];
+      time_range_given = true;
+    } else if (a.rfind("-", 0) == 0 && a.size() > 1) {
+      throw UsageError("unknown option '" + a + "'");
+    } else if (!model_path.empty()) {
+      throw UsageError("more than one model file given ('" + model_path + "', '" + a + "')");
+    } else {
+      model_path = a;
+    }
+  }
+  if (model_path.empty()) throw UsageError("no model file given");
+  if (out_path.empty()) throw UsageError("no output file given (-o OUT.df3)");
+  if (res_text.empty()) throw UsageError("no resolution given (--res N or --res NX,NY,NZ)");
+  if (bbox_text.empty()) throw UsageError("no box given (--bbox x0,y0,z0,x1,y1,z1)");
+  if (time_range_given && frames == 0) throw UsageError("--time-range needs --frames F");
+  if (frames && sopt.time_given) throw UsageError("--time and --frames exclude each other (use --time-range)");
+
+  volume::SampleGrid grid;
+  grid.box = parse_bbox(bbox_text, "--bbox");
+  grid.res = parse_resolution(res_text, "--res", volume::max_resolution(format));
+  grid.centring = volume::centring(format);
+
+  // Every output path, checked before any work.
+  std::vector<std::string> outputs;
+  if (frames)
+    for (int f = 0; f < frames; ++f) outputs.push_back(volume::frame_path(out_path, f));
+  else
+    outputs.push_back(out_path);
+  const bool write_inc = volume::is_df3(format);
+  const std::string inc_path = volume::include_path_for(out_path);
+  for (const std::string& o : outputs) {
+    check_output_path(o, {model_path});
+    if (write_inc && o == inc_path) throw UsageError(o + ": the volume would overwrite its own include file");
+  }
+  if (write_inc) check_output_path(inc_path, {model_path});
+
+  check_memory(volume::memory_estimate(format, grid.voxel_count()), sopt.max_memory,
+               "a " + std::to_string(grid.res[0]) + "x" + std::to_string(grid.res[1]) + "x" +
+                   std::to_string(grid.res[2]) + " " + volume::volume_format_name(format) + " volume");
+
+  const SamplingModel sm = load_sampling_model(model_path, copt, sopt, frames > 0);
+  const int threads = thread_count(sopt);
+  const std::string cmd = command_line("voxelize", args);
+
+  for (int f = 0; f < (frames ? frames : 1); ++f) {
+    const double t = frames ? (frames > 1 ? t0 + (t1 - t0) * f / (frames - 1) : t0) : sopt.time;
+    Model model = compile_at_time(sm, sopt, t);
+    npr::Volume vol(grid.res[0], grid.res[1], grid.res[2], volume::df3_format(format));
+    volume::VoxelizeJob job;
+    job.grid = grid;
+    job.quantity = sm.quantity;
+    job.range = sopt.range;
+    job.time = t;
+    job.threads = threads;
+    ProgressBar bar("hfvox voxelize " + volume::base_name(outputs[f]), sopt.quiet);
+    job.progress = [&](double x) { bar.update(x); };
+    const volume::VoxelizeStats st = volume::voxelize(model, job, vol);
+    bar.finish();
+    if (format == volume::VolumeFormat::Vdb)
+      volume::write_vdb_file(outputs[f], vol, grid, "hfvox " + cmd);
+    else
+      npr::writeDf3File(outputs[f], vol);
+    if (!sopt.quiet) std::printf("%s\n", summary_line(outputs[f], grid, sm.quantity, sopt.range, st, threads).c_str());
+    else if (st.any_error())
+      std::fprintf(stderr, "%s\n", summary_line(outputs[f], grid, sm.quantity, sopt.range, st, threads).c_str());
+    std::fflush(stdout);
+  }
+
+  if (write_inc) {
+    volume::IncludeSpec inc;
+    inc.name = volume::pov_identifier(out_path);
+    inc.command_line = cmd;
+    inc.file = volume::base_name(outputs.front());
+    inc.grid = grid;
+    if (frames) {
+      inc.frames = frames;
+      inc.t0 = t0;
+      inc.t1 = t1;
+      const std::string stem = std::filesystem::path(out_path).stem().string();
+      inc.frame_prefix = stem + "_";
+      inc.frame_suffix = std::filesystem::path(out_path).extension().string();
+    }
+    volume::write_text_file(inc_path, volume::pov_include_text(inc));
+  }
+  return 0;
+}
+
+}  // namespace
+
+HFVOX_COMMAND(voxelize, "sample a model into a volume file (stock/extended DF3, VDB) and its .inc", run_voxelize);
+
+}  // namespace hfvox::cli

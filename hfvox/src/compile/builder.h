@@ -1,0 +1,72 @@
+// Builds a tape over virtual registers, folding constants and merging equal instructions as it
+// goes (common-subexpression elimination, scoped to the branch or loop being built), then
+// removes what the wanted outputs do not need (dead-code elimination) and assigns physical
+// registers (linear scan, so a batch's working set stays small).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "compile/tape.h"
+
+namespace hfvox::compile {
+
+class Builder {
+ public:
+  explicit Builder(bool optimize) : optimize_(optimize) { scopes_.emplace_back(); }
+
+  bool optimizing() const { return optimize_; }
+
+  int constant(double v);
+  int input(int d);  // x[d+1]
+  std::optional<double> constant_value(int vreg) const;
+  bool is_boolean(int vreg) const;  // known to hold exactly 0 or 1
+
+  // Appends an instruction (its dst is assigned here) and returns its result register; may
+  // instead return a constant or an earlier equal result.
+  int emit(Instr in);
+  // A library call whose in-out arrays get fresh registers, returned in `outs`.
+  int emit_call(Instr in, int out_count, std::vector<int>& outs);
+  // Instructions without a result: IndexCheck, control flow.
+  void emit_effect(Instr in);
+
+  int new_label() { return label_count_++; }
+  void place_label(int label);
+
+  void push_scope() { scopes_.emplace_back(); }
+  void pop_scope() { scopes_.pop_back(); }
+
+  struct LoopInfo {
+    int top_label, exit_label;
+    std::vector<int> carried;  // carried registers and the loop's active mask
+  };
+  void add_loop(LoopInfo loop) { loops_.push_back(std::move(loop)); }
+
+  // Optimizes for these outputs and lays out the tape.
+  Tape finish(const std::vector<int>& outputs);
+
+  int emitted_count() const;  // instructions so far, without labels
+
+ private:
+  int new_vreg(bool boolean = false);
+  std::optional<int> fold(const Instr& in);
+  std::string cse_key(const Instr& in) const;
+  void eliminate_dead_code(const std::vector<int>& outputs);
+
+  bool optimize_;
+  std::vector<Instr> code_;
+  int vreg_count_ = 0;
+  int label_count_ = 0;
+  std::vector<std::optional<double>> const_of_;
+  std::vector<bool> boolean_;
+  std::vector<int> input_of_;  // vreg -> input dimension or -1
+  std::unordered_map<std::uint64_t, int> constants_;
+  std::vector<int> inputs_;
+  std::vector<std::unordered_map<std::string, int>> scopes_;
+  std::vector<LoopInfo> loops_;
+};
+
+}  // namespace hfvox::compile

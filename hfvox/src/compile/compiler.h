@@ -1,0 +1,24 @@
+// Turns the syntax tree of one object (and the objects it calls, inlined) into a tape.
+#pragma once
+
+#include "compile/tape.h"
+#include "front/ast.h"
+#include "hfvox/hfvox.h"
+
+namespace hfvox::compile {
+
+struct CompiledObject {
+  Tape tape;
+  ObjectInfo info;
+};
+
+// Throws CompileError: unknown names, wrong argument counts or types, constant indices out of
+// range, assignments to x[] or a[], an object that calls itself, outputs the object lacks.
+CompiledObject compile_object(const front::Program& program, const CompileOptions& options);
+
+// The object compile_object would pick (options.object, else my_model, else the only one).
+const front::ObjectDef& select_object(const front::Program& program, const std::string& wanted);
+
+ObjectInfo object_info(const front::ObjectDef& o);
+
+}  // namespace hfvox::compile

@@ -1,0 +1,40 @@
+// Runs a tape over batches of points. One evaluator per thread: it owns the registers and the
+// per-point error and step counters; the tape and noise tables it reads are shared and immutable.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "compile/tape.h"
+#include "hfvox/hfvox.h"
+#include "lib/noise.h"
+
+namespace hfvox::eval {
+
+struct CompiledModel {
+  compile::Tape tape;
+  ObjectInfo info;
+  std::int64_t max_steps = 0;
+  std::unique_ptr<lib::NoiseTables> noise;
+};
+
+class BatchEvaluator final : public Evaluator {
+ public:
+  static constexpr int kBatch = 256;  // points per pass over the tape
+
+  explicit BatchEvaluator(std::shared_ptr<const CompiledModel> model);
+  void evaluate(const double* coords, int n, double* out, std::uint32_t* errors) override;
+
+ private:
+  void run_batch(const double* coords, int stride, int offset, int count, double* out, int out_stride,
+                 std::uint32_t* errors);
+
+  std::shared_ptr<const CompiledModel> model_;
+  std::vector<double> regs_;
+  std::vector<double> scratch_;
+  std::vector<std::uint32_t> err_;
+  std::vector<std::int64_t> steps_;
+  lib::CallContext ctx_;
+};
+
+}  // namespace hfvox::eval

@@ -1,0 +1,300 @@
+#include "eval/kernels.h"
+
+#include <emmintrin.h>
+#include <sleef.h>
+
+#include <cmath>
+#include <limits>
+
+namespace hfvox::eval {
+
+using compile::Instr;
+using compile::Op;
+
+double hf_round(double v) {
+  double c = std::ceil(v);
+  return (c - v > 0.5) ? c - 1 : c;
+}
+
+namespace {
+
+// Two lanes at a time through SLEEF (max. 1 ulp error), on every lane including padding, so
+// that a point's value never depends on where it sits in the batch.
+template <class F>
+inline void sleef1(F f, double* d, const double* a, int w) {
+  for (int i = 0; i < w; i += 2) _mm_storeu_pd(d + i, f(_mm_loadu_pd(a + i)));
+}
+template <class F>
+inline void sleef2(F f, double* d, const double* a, const double* b, int w) {
+  for (int i = 0; i < w; i += 2) _mm_storeu_pd(d + i, f(_mm_loadu_pd(a + i), _mm_loadu_pd(b + i)));
+}
+inline void vsqrt(double* d, const double* a, int w) {
+  for (int i = 0; i < w; i += 2) _mm_storeu_pd(d + i, _mm_sqrt_pd(_mm_loadu_pd(a + i)));
+}
+
+// sqrt(a² + b²) without overflow or underflow: the plain form where a² + b² is safely in
+// range (then exactly the original's value), else scaled by max(|a|, |b|).
+inline double safe_hypot(double a, double b) {
+  double s = a * a + b * b;
+  if (s > 1e-290 && s < 1e290) return std::sqrt(s);
+  double m = std::fmax(std::fabs(a), std::fabs(b));
+  if (!(m > 0)) return 0.0;
+  if (std::isinf(m)) return m;
+  double x = a / m, y = b / m;
+  return m * std::sqrt(x * x + y * y);
+}
+
+// Real power, integer branch: |e| rounded, repeated multiplication (exactly as the original
+// for small exponents; squaring for huge ones, where the original would loop for ages).
+inline double int_power(double base, double e) {
+  double n = hf_round(std::fabs(e));
+  double v = 1.0;
+  if (n <= 64) {
+    for (int k = 0; k < static_cast<int>(n); ++k) v *= base;
+  } else {
+    v = std::pow(base, n);
+  }
+  return e < 0 ? 1.0 / v : v;
+}
+
+struct Lanes {
+  const double* guard;
+  std::uint32_t* err;
+  bool active(int i) const { return guard == nullptr || guard[i] != 0.0; }
+  void flag(int i, bool bad, ErrorKind k) const {
+    if (bad && active(i)) err[i] |= error_bit(k);
+  }
+};
+
+}  // namespace
+
+void run_instruction(const Instr& in, double* regs, int stride, int w, int n, std::uint32_t* err,
+                     lib::CallContext& ctx, double* scratch) {
+  auto R = [&](int r) { return regs + static_cast<std::ptrdiff_t>(r) * stride; };
+  double* __restrict d = in.dst >= 0 ? R(in.dst) : nullptr;
+  const double* a = in.a >= 0 ? R(in.a) : nullptr;
+  const double* b = in.b >= 0 ? R(in.b) : nullptr;
+  const double* c = in.c >= 0 ? R(in.c) : nullptr;
+  Lanes L{in.guard >= 0 ? R(in.guard) : nullptr, err};
+
+  switch (in.op) {
+    case Op::Copy: for (int i = 0; i < w; ++i) d[i] = a[i]; break;
+    case Op::Add: for (int i = 0; i < w; ++i) d[i] = a[i] + b[i]; break;
+    case Op::Sub: for (int i = 0; i < w; ++i) d[i] = a[i] - b[i]; break;
+    case Op::Mul: for (int i = 0; i < w; ++i) d[i] = a[i] * b[i]; break;
+    case Op::Neg: for (int i = 0; i < w; ++i) d[i] = -a[i]; break;
+    case Op::Div:
+      for (int i = 0; i < w; ++i) {
+        bool bad = std::fabs(b[i]) < kEps;
+        d[i] = bad ? 0.0 : a[i] / (bad ? 1.0 : b[i]);
+      }
+      for (int i = 0; i < w; ++i) L.flag(i, std::fabs(b[i]) < kEps, ErrorKind::DivisionByZero);
+      break;
+    case Op::Pow:
+      for (int i = 0; i < w; ++i) {
+        double base = a[i], e = b[i];
+        if (std::fabs(base) < kEps) {
+          L.flag(i, !(e > kEps), ErrorKind::PowDomain);
+          d[i] = 0.0;
+        } else if (e - std::floor(e) < kEps) {
+          d[i] = int_power(base, e);
+        } else if (base < 0.0) {
+          L.flag(i, true, ErrorKind::PowDomain);
+          d[i] = 0.0;
+        } else {
+          d[i] = std::exp(e * std::log(base));
+        }
+      }
+      break;
+    case Op::PowInt: {
+      // Constant whole exponent imm (its sign kept): |a| < EPS gives 0 as in the original.
+      int k = in.imm < 0 ? -in.imm : in.imm;
+      for (int i = 0; i < w; ++i) d[i] = 1.0;
+      if (k <= 64) {
+        for (int j = 0; j < k; ++j)
+          for (int i = 0; i < w; ++i) d[i] *= a[i];
+      } else {
+        for (int i = 0; i < w; ++i) d[i] = std::pow(a[i], static_cast<double>(k));
+      }
+      if (in.imm < 0)
+        for (int i = 0; i < w; ++i) d[i] = 1.0 / d[i];
+      for (int i = 0; i < w; ++i) d[i] = std::fabs(a[i]) < kEps ? 0.0 : d[i];
+      if (in.imm == 0)  // 0^0: the original's "zero value in negative or zero power"
+        for (int i = 0; i < w; ++i) L.flag(i, std::fabs(a[i]) < kEps, ErrorKind::PowDomain);
+      else if (in.imm < 0)
+        for (int i = 0; i < w; ++i) L.flag(i, std::fabs(a[i]) < kEps, ErrorKind::PowDomain);
+      break;
+    }
+    case Op::Union:
+    case Op::Intersection:
+    case Op::Subtraction: {
+      double sign = in.op == Op::Union ? 1.0 : -1.0;
+      bool negate_b = in.op == Op::Subtraction;
+      for (int i = 0; i < w; ++i) {
+        double x = a[i], y = negate_b ? -b[i] : b[i];
+        d[i] = x * x + y * y;  // the plain form; fixed below where it is out of the safe range
+      }
+      vsqrt(d, d, w);
+      for (int i = 0; i < w; ++i) {
+        double x = a[i], y = negate_b ? -b[i] : b[i];
+        double s = x * x + y * y;
+        double h = (s > 1e-290 && s < 1e290) ? d[i] : safe_hypot(x, y);
+        d[i] = x + y + sign * h;
+      }
+      break;
+    }
+    case Op::Lt: for (int i = 0; i < w; ++i) d[i] = a[i] < b[i] ? 1.0 : 0.0; break;
+    case Op::Gt: for (int i = 0; i < w; ++i) d[i] = a[i] > b[i] ? 1.0 : 0.0; break;
+    case Op::Le: for (int i = 0; i < w; ++i) d[i] = a[i] <= b[i] ? 1.0 : 0.0; break;
+    case Op::Ge: for (int i = 0; i < w; ++i) d[i] = a[i] >= b[i] ? 1.0 : 0.0; break;
+    case Op::Eq: for (int i = 0; i < w; ++i) d[i] = std::fabs(a[i] - b[i]) < kEps ? 1.0 : 0.0; break;
+    case Op::Ne: for (int i = 0; i < w; ++i) d[i] = std::fabs(a[i] - b[i]) >= kEps ? 1.0 : 0.0; break;
+    case Op::And:
+      for (int i = 0; i < w; ++i) d[i] = (std::fabs(a[i]) >= kEps && std::fabs(b[i]) >= kEps) ? 1.0 : 0.0;
+      break;
+    case Op::Or:
+      for (int i = 0; i < w; ++i) d[i] = (std::fabs(a[i]) < kEps && std::fabs(b[i]) < kEps) ? 0.0 : 1.0;
+      break;
+    case Op::Not: for (int i = 0; i < w; ++i) d[i] = std::fabs(a[i]) < kEps ? 1.0 : 0.0; break;
+    case Op::Truthy: for (int i = 0; i < w; ++i) d[i] = std::fabs(a[i]) >= kEps ? 1.0 : 0.0; break;
+    case Op::MaskAnd: for (int i = 0; i < w; ++i) d[i] = (a[i] != 0.0 && b[i] != 0.0) ? 1.0 : 0.0; break;
+    case Op::MaskAndNot: for (int i = 0; i < w; ++i) d[i] = (a[i] != 0.0 && b[i] == 0.0) ? 1.0 : 0.0; break;
+    case Op::Select: for (int i = 0; i < w; ++i) d[i] = a[i] != 0.0 ? b[i] : c[i]; break;
+
+    case Op::Sqrt:
+      for (int i = 0; i < w; ++i) d[i] = a[i] < 0.0 ? 0.0 : a[i];
+      vsqrt(d, d, w);
+      for (int i = 0; i < w; ++i) L.flag(i, a[i] < 0.0, ErrorKind::SqrtDomain);
+      break;
+    case Op::Exp: sleef1(Sleef_expd2_u10, d, a, w); break;
+    case Op::Log:
+    case Op::Log10:
+      for (int i = 0; i < w; ++i) d[i] = a[i] > 0.0 ? a[i] : 1.0;
+      if (in.op == Op::Log) sleef1(Sleef_logd2_u10, d, d, w);
+      else sleef1(Sleef_log10d2_u10, d, d, w);
+      for (int i = 0; i < w; ++i) {
+        bool bad = !(a[i] > 0.0);
+        if (bad) d[i] = 0.0;
+        L.flag(i, bad, ErrorKind::LogDomain);
+      }
+      break;
+    case Op::Sin: sleef1(Sleef_sind2_u10, d, a, w); break;
+    case Op::Cos: sleef1(Sleef_cosd2_u10, d, a, w); break;
+    case Op::Tan:
+      sleef1(Sleef_cosd2_u10, d, a, w);
+      for (int i = 0; i < w; ++i) L.flag(i, std::fabs(d[i]) < kEps, ErrorKind::DivisionByZero);
+      {
+        // d holds cos; compute tan separately, then zero the failing lanes.
+        for (int i = 0; i < w; i += 2) {
+          __m128d cs = _mm_loadu_pd(d + i);
+          __m128d t = Sleef_tand2_u10(_mm_loadu_pd(a + i));
+          __m128d bad = _mm_cmplt_pd(_mm_andnot_pd(_mm_set1_pd(-0.0), cs), _mm_set1_pd(kEps));
+          _mm_storeu_pd(d + i, _mm_andnot_pd(bad, t));
+        }
+      }
+      break;
+    case Op::Asin:
+    case Op::Acos:
+      for (int i = 0; i < w; ++i) d[i] = std::fabs(a[i]) > 1.0 ? 0.0 : a[i];
+      if (in.op == Op::Asin) sleef1(Sleef_asind2_u10, d, d, w);
+      else sleef1(Sleef_acosd2_u10, d, d, w);
+      for (int i = 0; i < w; ++i) {
+        bool bad = !(std::fabs(a[i]) <= 1.0);
+        if (bad) d[i] = 0.0;
+        L.flag(i, bad, ErrorKind::AsinAcosDomain);
+      }
+      break;
+    case Op::Atan: sleef1(Sleef_atand2_u10, d, a, w); break;
+    case Op::Atan2: sleef2(Sleef_atan2d2_u10, d, a, b, w); break;
+    case Op::Abs: for (int i = 0; i < w; ++i) d[i] = std::fabs(a[i]); break;
+    case Op::Sinh: sleef1(Sleef_sinhd2_u10, d, a, w); break;
+    case Op::Cosh: sleef1(Sleef_coshd2_u10, d, a, w); break;
+    case Op::Tanh: sleef1(Sleef_tanhd2_u10, d, a, w); break;
+    case Op::Sign: for (int i = 0; i < w; ++i) d[i] = a[i] < 0.0 ? -1.0 : 1.0; break;
+    case Op::Mod:
+      for (int i = 0; i < w; ++i) {
+        double p = hf_round(a[i]), q = hf_round(b[i]);
+        bool bad = !(q != 0.0);
+        d[i] = bad ? 0.0 : std::fmod(p, q);
+        L.flag(i, bad, ErrorKind::DivisionByZero);
+      }
+      break;
+    case Op::Max: for (int i = 0; i < w; ++i) d[i] = a[i] > b[i] ? a[i] : b[i]; break;
+    case Op::Min: for (int i = 0; i < w; ++i) d[i] = a[i] < b[i] ? a[i] : b[i]; break;
+    case Op::Ceil: for (int i = 0; i < w; ++i) d[i] = std::ceil(a[i]); break;
+    case Op::Floor: for (int i = 0; i < w; ++i) d[i] = std::floor(a[i]); break;
+    case Op::Int: for (int i = 0; i < w; ++i) d[i] = std::trunc(a[i]); break;
+    case Op::Frac:
+      for (int i = 0; i < w; ++i) d[i] = std::isinf(a[i]) ? 0.0 : a[i] - std::trunc(a[i]);
+      break;
+
+    case Op::ArrayRead: {
+      const int size = static_cast<int>(in.list.size());
+      for (int i = 0; i < w; ++i) {
+        double k = hf_round(a[i]);
+        bool bad = !(k >= 1 && k <= size);
+        d[i] = bad ? 0.0 : R(in.list[static_cast<int>(k) - 1])[i];
+        L.flag(i, bad, ErrorKind::IndexRange);
+      }
+      break;
+    }
+    case Op::IndexCheck:
+      for (int i = 0; i < w; ++i) {
+        double k = hf_round(a[i]);
+        L.flag(i, !(k >= 1 && k <= in.imm), ErrorKind::IndexRange);
+      }
+      break;
+    case Op::PickStore:
+      for (int i = 0; i < w; ++i) d[i] = hf_round(a[i]) == in.imm ? b[i] : c[i];
+      break;
+
+    case Op::LibCall: {
+      // One call per point, its arguments gathered from the registers (constant arrays are
+      // passed as they are, without copying, unless the function modifies them).
+      const int nargs = static_cast<int>(in.lib_args.size());
+      lib::ArrayRef refs[32];
+      for (int i = 0; i < w; ++i) {
+        if (i >= n || !L.active(i)) {
+          d[i] = 0.0;
+          for (int o : in.outs) R(o)[i] = 0.0;
+          continue;
+        }
+        double* s = scratch;
+        for (int k = 0; k < nargs; ++k) {
+          const compile::LibArg& arg = in.lib_args[k];
+          if (arg.is_constant && !arg.in_out) {
+            refs[k] = {const_cast<double*>(arg.constant.data()), arg.size};
+            continue;
+          }
+          refs[k] = {s, arg.size};
+          if (arg.is_constant) {
+            for (int j = 0; j < arg.size; ++j) s[j] = arg.constant[j];
+          } else {
+            for (int j = 0; j < arg.size; ++j) s[j] = R(in.list[arg.first + j])[i];
+          }
+          s += arg.size;
+        }
+        ctx.clear();
+        double v = in.fn->fn(refs, nargs, ctx);
+        if (ctx.raised()) err[i] |= error_bit(ctx.kind());
+        d[i] = v;
+        int o = 0;
+        for (int k = 0; k < nargs; ++k) {
+          const compile::LibArg& arg = in.lib_args[k];
+          if (!arg.in_out) continue;
+          for (int j = 0; j < arg.size; ++j) R(in.outs[o++])[i] = refs[k].data[j];
+        }
+      }
+      break;
+    }
+    case Op::JumpIfNone:
+    case Op::LoopCond:
+    case Op::CarryUpdate:
+    case Op::Jump:
+    case Op::Label:
+    case Op::Count:
+      break;
+  }
+}
+
+}  // namespace hfvox::eval

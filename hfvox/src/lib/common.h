@@ -1,0 +1,33 @@
+// Helpers shared by the library's function files: argument access, the original library's
+// constants, and the R-functions the primitives use internally. Internal to hfvox/src/lib.
+#pragma once
+
+#include <cmath>
+
+#include "lib/library.h"
+
+namespace hfvox::lib::detail {
+
+// The original interpreter's EPS (global.c: 0.1e-5): the smallest divisor it accepts.
+inline constexpr double kEps = 1e-6;
+
+// What the original returns when a primitive rejects its parameters (e.g. an ellipsoid with a
+// zero half-axis). We return the same value, so results agree, and raise a model error.
+inline constexpr double kRejected = -1111111111111.0;
+
+// The distance primitives (hfDConeX, ...) of the original use a different sentinel.
+inline constexpr double kRejectedDistance = -11111111111.0;
+
+inline double scalar(const ArrayRef* args, int i) { return args[i].data[0]; }
+inline const double* array(const ArrayRef* args, int i) { return args[i].data; }
+inline double* array_inout(const ArrayRef* args, int i) { return args[i].data; }
+inline int size(const ArrayRef* args, int i) { return args[i].size; }
+
+// R-functions with alpha = 0, in a form that cannot overflow: sqrt(a^2 + b^2) is std::hypot.
+inline double r_union(double a, double b) { return a + b + std::hypot(a, b); }
+inline double r_intersection(double a, double b) { return a + b - std::hypot(a, b); }
+
+// Replaces a non-finite result (overflow of an intermediate) by a finite fallback.
+inline double finite_or(double v, double fallback) { return std::isfinite(v) ? v : fallback; }
+
+}  // namespace hfvox::lib::detail

@@ -1,0 +1,262 @@
+// The function table: every function of the original interpreter's table (int_global.c), with
+// its HyperFun name in lower case, its parameters in call order and the array sizes it needs.
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+
+#include "lib/common.h"
+#include "lib/functions.h"
+#include "lib/library.h"
+
+namespace hfvox::lib {
+
+namespace {
+
+using detail::kRejected;
+
+// Every entry point goes through this wrapper: a result or an in/out array entry that
+// overflowed to +-Inf saturates to +-DBL_MAX, and a NaN (which no function should produce for
+// finite input) becomes the rejection value with a model error, so nothing non-finite leaves the
+// library.
+inline double saturate(double v, CallContext& ctx) {
+  if (std::isfinite(v)) return v;
+  if (std::isnan(v)) {
+    ctx.raise(ErrorKind::Model, "a library function produced NaN (reported as -1111111111111)");
+    return kRejected;
+  }
+  return v > 0 ? DBL_MAX : -DBL_MAX;
+}
+
+template <Fn F, int InOut = -1>
+double guarded(const ArrayRef* args, int nargs, CallContext& ctx) {
+  const double v = saturate(F(args, nargs, ctx), ctx);
+  if constexpr (InOut >= 0) {
+    double* a = args[InOut].data;
+    for (int i = 0; i < args[InOut].size; ++i) a[i] = saturate(a[i], ctx);
+  }
+  return v;
+}
+
+constexpr Param R{ParamKind::Scalar, 0, false};
+constexpr Param R_opt{ParamKind::Scalar, 0, true};
+constexpr Param A{ParamKind::Array, 1, false};
+constexpr Param A3{ParamKind::Array, 3, false};
+constexpr Param IO{ParamKind::ArrayInOut, 1, false};
+constexpr Param IO3{ParamKind::ArrayInOut, 3, false};
+
+// ---- size checks (sizes[i] is an argument's length; 1 for a scalar) ----
+namespace check {
+
+const char* x_is_3d(const int* s, int) {
+  return s[0] == 3 ? nullptr : "x must hold exactly 3 coordinates (the original returns -1111111111111 otherwise)";
+}
+const char* point_and_center(const int* s, int n) {
+  if (const char* e = x_is_3d(s, n)) return e;
+  return s[1] >= 3 ? nullptr : "center must hold 3 coordinates";
+}
+const char* blobs(const int* s, int) {
+  // x, x0, y0, z0, then the per-blob coefficient arrays up to the last (scalar) argument.
+  return (s[2] == s[1] && s[3] == s[1] && s[4] == s[1] && s[5] == s[1])
+             ? nullptr
+             : "x0, y0, z0 and the coefficient arrays must have the same length (one entry per blob)";
+}
+const char* soft_blobs(const int* s, int) {
+  return (s[2] == s[1] && s[3] == s[1] && s[4] == s[1])
+             ? nullptr
+             : "x0, y0, z0 and d must have the same length (one entry per blob)";
+}
+const char* conv_point(const int* s, int n) {
+  if (const char* e = x_is_3d(s, n)) return e;
+  return s[1] >= 3 * s[2] ? nullptr : "vect must hold 3 coordinates per point (3 * length of S)";
+}
+const char* conv_line(const int* s, int n) {
+  if (const char* e = x_is_3d(s, n)) return e;
+  return (s[1] >= 3 * s[3] && s[2] >= 3 * s[3])
+             ? nullptr
+             : "begin and end must hold 3 coordinates per segment (3 * length of S)";
+}
+const char* conv_line_r(const int* s, int n) {
+  if (const char* e = x_is_3d(s, n)) return e;
+  if (s[2] < 3) return "end must hold 3 coordinates per segment";
+  return s[1] >= 3 * (s[2] / 3) ? nullptr : "begin must hold as many points as end";
+}
+const char* conv_curve(const int* s, int n) {
+  if (const char* e = x_is_3d(s, n)) return e;
+  return s[1] >= 3 * (s[2] + 1) ? nullptr
+                                : "vect must hold 3 coordinates per vertex, one vertex more than S has segments";
+}
+const char* conv_arc(const int* s, int n) {
+  if (const char* e = x_is_3d(s, n)) return e;
+  const int arcs = s[6];
+  if (s[1] < 3 * arcs || s[4] < 3 * arcs) return "center and axis must hold 3 coordinates per arc (3 * length of S)";
+  return (s[2] >= arcs && s[3] >= arcs && s[5] >= arcs)
+             ? nullptr
+             : "radius, theta and angle must hold one value per arc (the length of S)";
+}
+const char* conv_triangle(const int* s, int n) {
+  if (const char* e = x_is_3d(s, n)) return e;
+  return s[1] >= 9 * s[2] ? nullptr : "vect must hold 9 coordinates per triangle (9 * length of S)";
+}
+const char* conv_mesh(const int* s, int n) {
+  if (const char* e = x_is_3d(s, n)) return e;
+  if (s[1] < 3) return "vect must hold 3 coordinates per vertex";
+  return s[2] >= 3 * s[3] ? nullptr : "tri must hold 3 vertex indices per triangle (3 * length of S)";
+}
+const char* bezier(const int* s, int n) {
+  if (const char* e = x_is_3d(s, n)) return e;
+  return s[4] >= 6 ? nullptr : "bbox must hold 6 values (xmin, ymin, zmin, xmax, ymax, zmax)";
+}
+const char* d_cylinder(const int* s, int n) {
+  if (const char* e = point_and_center(s, n)) return e;
+  return s[2] >= 3 ? nullptr : "u must hold 3 coordinates";
+}
+const char* stretch(const int* s, int) { return s[1] >= 3 ? nullptr : "x0 must hold 3 coordinates"; }
+const char* space_map(const int* s, int) {
+  if (s[1] < 3) return "source must hold 3 coordinates per point";
+  return (s[2] >= s[1] && s[3] >= s[1]) ? nullptr : "target and b must be as long as source";
+}
+const char* checker_board(const int* s, int) {
+  if (s[1] < 3 || s[2] < 3) return "the block and gap sizes must hold 3 values";
+  return (s[4] != s[5] || s[3] >= s[4]) ? nullptr : "the output array is shorter than the attribute arrays";
+}
+const char* a_union(const int* s, int) {
+  return (s[3] >= s[2] && s[4] >= s[2]) ? nullptr : "the attribute arrays must be as long as the output array";
+}
+const char* crackles(const int* s, int) {
+  if (s[4] < 2) return "prob must hold at least 2 interval bounds";
+  return s[3] >= s[1] * (s[4] - 1) ? nullptr
+                                   : "colors must hold one attribute set (the output's length) per interval of prob";
+}
+const char* circles(const int* s, int) {
+  if (s[3] < 2) return "prob must hold at least 2 interval bounds";
+  return s[2] >= s[1] * (s[3] - 1) ? nullptr
+                                   : "colors must hold one attribute set (the output's length) per interval of prob";
+}
+const char* lerp(const int* s, int) {
+  return (s[1] >= s[0] && s[2] >= s[0]) ? nullptr : "s1 and s2 must be as long as s";
+}
+const char* look_up(const int* s, int) {
+  return s[2] >= s[1] * s[3] ? nullptr : "the colormap must hold one attribute set (the output's length) per entry";
+}
+const char* smooth_step(const int*, int n) {
+  return (n == 3 || n == 6) ? nullptr : "hfA_SmoothStep takes 3 arguments (f, a, b) or the original's 6 (s, s1, s2, f, a, b)";
+}
+const char* spline(const int* s, int) {
+  return s[1] / s[0] >= 4 ? nullptr : "the knot array must hold at least 4 attribute sets (4 * length of s)";
+}
+
+}  // namespace check
+
+std::vector<Function> make_table() {
+  using namespace fn;
+  return {
+      // primitives
+      {"hfsphere", {A3, A3, R}, guarded<sphere>, check::point_and_center},
+      {"hfellipsoid", {A3, A3, R, R, R}, guarded<ellipsoid>, check::point_and_center},
+      {"hfcylinderx", {A3, A3, R}, guarded<cylinder_x>, check::point_and_center},
+      {"hfcylindery", {A3, A3, R}, guarded<cylinder_y>, check::point_and_center},
+      {"hfcylinderz", {A3, A3, R}, guarded<cylinder_z>, check::point_and_center},
+      {"hfellcylx", {A3, A3, R, R}, guarded<ell_cyl_x>, check::point_and_center},
+      {"hfellcyly", {A3, A3, R, R}, guarded<ell_cyl_y>, check::point_and_center},
+      {"hfellcylz", {A3, A3, R, R}, guarded<ell_cyl_z>, check::point_and_center},
+      {"hftorusx", {A3, A3, R, R}, guarded<torus_x>, check::point_and_center},
+      {"hftorusy", {A3, A3, R, R}, guarded<torus_y>, check::point_and_center},
+      {"hftorusz", {A3, A3, R, R}, guarded<torus_z>, check::point_and_center},
+      {"hfblock", {A3, A3, R, R, R}, guarded<block>, check::point_and_center},
+      {"hfsuperell", {A3, A3, R, R, R, R, R}, guarded<superell>, check::point_and_center},
+      {"hfconex", {A3, A3, R}, guarded<cone_x>, check::point_and_center},
+      {"hfconey", {A3, A3, R}, guarded<cone_y>, check::point_and_center},
+      {"hfconez", {A3, A3, R}, guarded<cone_z>, check::point_and_center},
+      {"hfellconex", {A3, A3, R, R}, guarded<ell_cone_x>, check::point_and_center},
+      {"hfellconey", {A3, A3, R, R}, guarded<ell_cone_y>, check::point_and_center},
+      {"hfellconez", {A3, A3, R, R}, guarded<ell_cone_z>, check::point_and_center},
+      {"hfnoiseg", {A3, R, R, R}, guarded<noise_g>, check::x_is_3d},
+      {"hfsawtooth", {R, R, R, R}, guarded<sawtooth>},
+      // blobs
+      {"hfblobby", {A3, A, A, A, A, A, R}, guarded<blobby>, check::blobs},
+      {"hfmetaball", {A3, A, A, A, A, A, R}, guarded<metaball>, check::blobs},
+      {"hfsoft", {A3, A, A, A, A, R}, guarded<soft>, check::soft_blobs},
+      // transformations (xt in place)
+      {"hfscale3d", {IO3, R, R, R}, guarded<scale3d, 0>},
+      {"hfshift3d", {IO3, R, R, R}, guarded<shift3d, 0>},
+      {"hfrotate3dx", {IO3, R}, guarded<rotate3d_x, 0>},
+      {"hfrotate3dy", {IO3, R}, guarded<rotate3d_y, 0>},
+      {"hfrotate3dz", {IO3, R}, guarded<rotate3d_z, 0>},
+      {"hftwistx", {IO3, R, R, R, R}, guarded<twist_x, 0>},
+      {"hftwisty", {IO3, R, R, R, R}, guarded<twist_y, 0>},
+      {"hftwistz", {IO3, R, R, R, R}, guarded<twist_z, 0>},
+      {"hfstretch3d", {IO3, A3, R, R, R}, guarded<stretch3d, 0>, check::stretch},
+      {"hftaperx", {IO3, R, R, R, R}, guarded<taper_x, 0>},
+      {"hftapery", {IO3, R, R, R, R}, guarded<taper_y, 0>},
+      {"hftaperz", {IO3, R, R, R, R}, guarded<taper_z, 0>},
+      {"hfspacemapcubic", {IO3, A3, A3, A3}, guarded<space_map_cubic, 0>, check::space_map},
+      {"hfspacemapexp", {IO3, A3, A3, A3}, guarded<space_map_exp, 0>, check::space_map},
+      // blends
+      {"hfblenduni", {R, R, R, R, R}, guarded<blend_uni>},
+      {"hfblendint", {R, R, R, R, R}, guarded<blend_int>},
+      // convolution surfaces
+      {"hfconvpoint", {A3, A3, A, R}, guarded<fn::conv_point>, check::conv_point},
+      {"hfconvline", {A3, A3, A3, A, R}, guarded<fn::conv_line>, check::conv_line},
+      {"hfconvliner", {A3, A3, A3, R}, guarded<fn::conv_line_r>, check::conv_line_r},
+      {"hfconvarc", {A3, A3, A, A, A3, A, A, R}, guarded<fn::conv_arc>, check::conv_arc},
+      {"hfconvtriangle", {A3, A3, A, R}, guarded<fn::conv_triangle>, check::conv_triangle},
+      {"hfconvcurve", {A3, A3, A, R}, guarded<fn::conv_curve>, check::conv_curve},
+      {"hfconvmesh", {A3, A3, A3, A, R}, guarded<fn::conv_mesh>, check::conv_mesh},
+      {"hfbeziervolume", {A3, R, R, R, A3, A}, guarded<bezier_volume>, check::bezier},
+      // distance primitives and operations
+      {"hfdconex", {A3, A3, R}, guarded<d_cone_x>, check::point_and_center},
+      {"hfdconey", {A3, A3, R}, guarded<d_cone_y>, check::point_and_center},
+      {"hfdconez", {A3, A3, R}, guarded<d_cone_z>, check::point_and_center},
+      {"hfdcylinder", {A3, A3, A3, R}, guarded<fn::d_cylinder>, check::d_cylinder},
+      {"hfdellipsoid", {A3, A3, R, R, R}, guarded<d_ellipsoid>, check::point_and_center},
+      {"hfdtorusx", {A3, A3, R, R}, guarded<d_torus_x>, check::point_and_center},
+      {"hfdtorusy", {A3, A3, R, R}, guarded<d_torus_y>, check::point_and_center},
+      {"hfdtorusz", {A3, A3, R, R}, guarded<d_torus_z>, check::point_and_center},
+      {"hfduni", {R, R, R, R}, guarded<d_uni>},
+      {"hfdint", {R, R, R, R}, guarded<d_int>},
+      {"hfdsub", {R, R, R, R}, guarded<d_sub>},
+      {"hfdblenduni", {R, R, R}, guarded<d_blend_uni>},
+      {"hfdblendint", {R, R, R}, guarded<d_blend_int>},
+      // attributes
+      {"hfa_wave", {R, R, R, R}, guarded<a_wave>},
+      {"hfa_checkerboard", {A3, A3, A3, IO, A, A}, guarded<a_checker_board, 3>, check::checker_board},
+      {"hfa_union", {R, R, IO, A, A, R}, guarded<fn::a_union, 2>, check::a_union},
+      {"hfa_crackles", {A3, IO, R, A, A}, guarded<a_crackles, 1>, check::crackles},
+      {"hfa_circles", {A3, IO, A, A}, guarded<a_circles, 1>, check::circles},
+      {"hfa_noiseg", {A3, R, R}, guarded<a_noise_g>},
+      {"hfa_noisep", {A3}, guarded<a_noise_p>},
+      {"hfa_turbulence", {A3, R}, guarded<a_turbulence>},
+      {"hfa_setcolor", {R, IO3, R, R, R}, guarded<a_set_color, 1>},
+      {"hfa_setattributes", {R, IO, A}, guarded<a_set_attributes, 1>},
+      {"hfa_lerp", {IO, A, A, R, R, R}, guarded<a_lerp, 0>, check::lerp},
+      // The original's table runs hfA_Lerp for hfA_Cerp (its hfA_Cerp code is never called).
+      {"hfa_cerp", {IO, A, A, R, R, R}, guarded<a_lerp, 0>, check::lerp},
+      {"hfa_clamp", {R, R, R}, guarded<a_clamp>},
+      {"hfa_floor", {R}, guarded<a_floor>},
+      {"hfa_pulse", {R, R, R}, guarded<a_pulse>},
+      {"hfa_lookuptable", {R, IO, A, A}, guarded<a_look_up_table, 1>, check::look_up},
+      {"hfa_smoothlookuptable", {R, IO, A, A}, guarded<a_smooth_look_up_table, 1>, check::look_up},
+      {"hfa_step", {R, R}, guarded<a_step>},
+      {"hfa_smoothstep", {R, R, R, R_opt, R_opt, R_opt}, guarded<a_smooth_step>, check::smooth_step},
+      {"hfa_modulo", {R, R}, guarded<a_modulo>},
+      {"hfa_spline", {IO, A, R, R, R}, guarded<a_spline, 0>, check::spline},
+      {"hfa_rgbtohsv", {A3, IO3}, guarded<a_rgb_to_hsv, 1>},
+      {"hfa_hsvtorgb", {A3, IO3}, guarded<a_hsv_to_rgb, 1>},
+  };
+}
+
+}  // namespace
+
+const std::vector<Function>& all_functions() {
+  static const std::vector<Function> table = make_table();
+  return table;
+}
+
+const Function* find_function(std::string_view lower_name) {
+  const auto& table = all_functions();
+  const auto it = std::find_if(table.begin(), table.end(),
+                               [&](const Function& f) { return f.name == lower_name; });
+  return it == table.end() ? nullptr : &*it;
+}
+
+}  // namespace hfvox::lib

@@ -1,0 +1,133 @@
+// The OpenImageIO side of slice images, built as a module that hfvox loads only when a
+// command reads or writes images (slice_image_io.h says why).
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cctype>
+#include <stdexcept>
+
+#include "volume/atomic_output.h"
+#include "volume/slice_image_io.h"
+
+namespace hfvox::volume {
+namespace {
+
+namespace OIIO = OIIO_NAMESPACE;
+
+std::string lower(std::string s) {
+  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string extension_of(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  const auto dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  return lower(path.substr(dot + 1));
+}
+
+OIIO::TypeDesc pixel_type(npr::SampleType t) {
+  switch (t) {
+    case npr::SampleType::UInt8: return OIIO::TypeDesc::UINT8;
+    case npr::SampleType::UInt16: return OIIO::TypeDesc::UINT16;
+    default: return OIIO::TypeDesc::FLOAT;
+  }
+}
+
+void write_images(const npr::Volume& volume, const std::vector<std::string>& names) {
+  const int nx = volume.nx(), ny = volume.ny();
+  if (static_cast<int>(names.size()) != volume.nz())
+    throw std::invalid_argument("write_slice_images: one file name per z slice needed");
+  for (int k = 0; k < volume.nz(); ++k) {
+    const std::string& name = names[k];
+    const std::string ext = extension_of(name);
+    OIIO::ImageSpec spec(nx, ny, 1, pixel_type(volume.type()));
+    spec.channelnames = {"Y"};
+    // The volume's rows for this slice, top row = highest y.
+    const std::size_t bytes = std::size_t(npr::sampleBytes(volume.type()));
+    std::vector<unsigned char> pixels(std::size_t(nx) * ny * bytes);
+    for (int r = 0; r < ny; ++r) {
+      const std::size_t src = volume.index(0, ny - 1 - r, k);
+      unsigned char* dst = pixels.data() + std::size_t(r) * nx * bytes;
+      switch (volume.type()) {
+        case npr::SampleType::UInt8: std::copy_n(&volume.samples8()[src], nx, dst); break;
+        case npr::SampleType::UInt16:
+          std::copy_n(&volume.samples16()[src], nx, reinterpret_cast<std::uint16_t*>(dst));
+          break;
+        default: std::copy_n(&volume.samplesFloat()[src], nx, reinterpret_cast<float*>(dst)); break;
+      }
+    }
+    write_atomically(name, [&](const std::string& tmp) {
+      // The temporary name hides the extension, so the writer is chosen by format name.
+      auto out = OIIO::ImageOutput::create(ext == "tif" ? "tiff" : ext);
+      if (!out) throw std::runtime_error(name + ": OpenImageIO cannot write '" + ext + "' files: " + OIIO::geterror());
+      if (!out->open(tmp, spec) || !out->write_image(spec.format, pixels.data()) || !out->close())
+        throw std::runtime_error(name + ": cannot write the image: " + out->geterror());
+    });
+  }
+}
+
+npr::SampleType first_sample_type(const std::string& first_file) {
+  auto in = OIIO::ImageInput::open(first_file);
+  if (!in) throw std::runtime_error(first_file + ": cannot read the image: " + OIIO::geterror());
+  const OIIO::TypeDesc t = in->spec().format;
+  in->close();
+  if (t == OIIO::TypeDesc::UINT8) return npr::SampleType::UInt8;
+  if (t == OIIO::TypeDesc::UINT16) return npr::SampleType::UInt16;
+  return npr::SampleType::Float32;
+}
+
+npr::Volume read_stack(const std::vector<std::string>& files, const npr::Df3Format& format) {
+  if (files.empty()) throw std::runtime_error("no slice images given");
+  if (files.size() > std::size_t(npr::kMaxDf3AxisSize))
+    throw std::runtime_error(files.front() + ": " + std::to_string(files.size()) + " slices, more than 65535");
+  int nx = 0, ny = 0;
+  npr::Volume vol;
+  std::vector<unsigned char> pixels;
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    const std::string& name = files[k];
+    auto in = OIIO::ImageInput::open(name);
+    if (!in) throw std::runtime_error(name + ": cannot read the image: " + OIIO::geterror());
+    const OIIO::ImageSpec& spec = in->spec();
+    if (k == 0) {
+      nx = spec.width;
+      ny = spec.height;
+      if (nx < 1 || ny < 1 || nx > npr::kMaxDf3AxisSize || ny > npr::kMaxDf3AxisSize)
+        throw std::runtime_error(name + ": image size " + std::to_string(nx) + "x" + std::to_string(ny) +
+                                 " is outside 1..65535");
+      vol = npr::Volume(nx, ny, int(files.size()), format);
+    } else if (spec.width != nx || spec.height != ny) {
+      throw std::runtime_error(name + ": the image is " + std::to_string(spec.width) + "x" +
+                               std::to_string(spec.height) + ", the first slice (" + files.front() + ") is " +
+                               std::to_string(nx) + "x" + std::to_string(ny));
+    }
+    // Exact copy when the pixels are integers of the volume's own width; else via density.
+    const bool raw8 = spec.format == OIIO::TypeDesc::UINT8 && format.type == npr::SampleType::UInt8;
+    const bool raw16 = spec.format == OIIO::TypeDesc::UINT16 && format.type == npr::SampleType::UInt16;
+    const OIIO::TypeDesc want = raw8 ? OIIO::TypeDesc::UINT8 : raw16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::FLOAT;
+    pixels.resize(std::size_t(nx) * ny * want.size());
+    if (!in->read_image(0, 0, 0, 1, want, pixels.data()))
+      throw std::runtime_error(name + ": cannot read the pixels: " + in->geterror());
+    in->close();
+    for (int r = 0; r < ny; ++r) {
+      const std::size_t dst = vol.index(0, ny - 1 - r, int(k));
+      const std::size_t src = std::size_t(r) * nx;
+      for (int i = 0; i < nx; ++i) {
+        if (raw8) vol.setRaw(dst + i, pixels[src + i]);
+        else if (raw16) vol.setRaw(dst + i, reinterpret_cast<const std::uint16_t*>(pixels.data())[src + i]);
+        else vol.setDensity(dst + i, double(reinterpret_cast<const float*>(pixels.data())[src + i]));
+      }
+    }
+  }
+  return vol;
+}
+
+}  // namespace
+
+}  // namespace hfvox::volume
+
+extern "C" const hfvox::volume::SliceImageIo* hfvox_slice_image_io() {
+  static const hfvox::volume::SliceImageIo io{hfvox::volume::write_images, hfvox::volume::read_stack,
+                                              hfvox::volume::first_sample_type};
+  return &io;
+}

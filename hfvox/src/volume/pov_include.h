@@ -1,0 +1,46 @@
+// OUT.inc: the POV-Ray include written beside a volume file, so that a scene places the
+// volume where it was modelled:
+//
+//   #include "steam.inc"
+//   box { 0, 1 pigment { rgbt 1 } hollow
+//     interior { media { density { density_file df3 steam_File } } }
+//     transform steam_Transform }
+//
+// NAME_Transform scales the unit cube (the density_file's domain) to the bbox's size and moves
+// it to the bbox's lower corner. A time series adds NAME_Frames, NAME_Time_Range and the macro
+// NAME_File_At(I) giving frame I's file name.
+#pragma once
+
+#include <string>
+
+#include "volume/sample_grid.h"
+
+namespace hfvox::volume {
+
+struct IncludeSpec {
+  std::string name;          // POV-Ray identifier prefix (pov_identifier of the file's stem)
+  std::string command_line;  // for the first comment line
+  std::string file;          // the volume file's base name (frame 0's for a series)
+  SampleGrid grid;
+  // Time series: frames > 0, frame I is frame_prefix + 4-digit I + frame_suffix.
+  int frames = 0;
+  double t0 = 0.0, t1 = 0.0;
+  std::string frame_prefix, frame_suffix;
+};
+
+// The base name without folder and extension, made an identifier: characters outside
+// [A-Za-z0-9_] become '_', a leading digit (or an empty name) gets the prefix "v".
+std::string pov_identifier(const std::string& path);
+
+std::string pov_include_text(const IncludeSpec& spec);
+
+// "OUT.df3" -> "OUT.inc" (the extension replaced; added when there is none).
+std::string include_path_for(const std::string& volume_path);
+
+// Frame I's path of a series written to `path`: "DIR/OUT.df3" -> "DIR/OUT_0007.df3".
+std::string frame_path(const std::string& path, int frame);
+
+// The base name of a path (no folder).
+std::string base_name(const std::string& path);
+
+}  // namespace hfvox::volume

@@ -1,0 +1,25 @@
+// Slice image files are read and written by OpenImageIO, whose dependencies (OpenCV, GDAL,
+// ffmpeg, ... about 260 shared libraries) take 0.3-0.6 s to load: longer than voxelizing the
+// thesis's 200^3 steam volume. So the OpenImageIO code is a module (images/slice_image_io.cpp,
+// built as hfvox_images.so) that is loaded on first use, and only `hfvox slice` and
+// `hfvox stack` pay for it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "npr/volume.h"
+
+namespace hfvox::volume {
+
+struct SliceImageIo {
+  void (*write)(const npr::Volume& volume, const std::vector<std::string>& names);
+  npr::Volume (*read)(const std::vector<std::string>& files, const npr::Df3Format& format);
+  npr::SampleType (*sample_type)(const std::string& first_file);
+};
+
+// Loads the module (once; thread-safe): $HFVOX_IMAGES_MODULE, else hfvox_images.so beside the
+// running executable, else the build tree's copy. Throws std::runtime_error when none loads.
+const SliceImageIo& slice_image_io();
+
+}  // namespace hfvox::volume

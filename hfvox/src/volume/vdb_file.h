@@ -1,0 +1,41 @@
+// OpenVDB output and inspection. A volume becomes a FloatGrid named "density" (class fog
+// volume, background 0, only non-zero voxels active), whose transform puts voxel (i, j, k)'s
+// centre at the sample's model-space position x0 + (i + 1/2) (x1 - x0) / N, so the grid opens
+// in Blender or Houdini where it was modelled.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "npr/volume.h"
+#include "volume/sample_grid.h"
+
+namespace hfvox::volume {
+
+// Writes `volume` (any sample type; its densities are stored) as a VDB file, atomically.
+// `grid` must be voxel-centred with the volume's size. Throws std::runtime_error naming the path.
+void write_vdb_file(const std::string& path, const npr::Volume& volume, const SampleGrid& grid,
+                    const std::string& description);
+
+// True when the bytes start with OpenVDB's file magic.
+bool looks_like_vdb(const void* data, std::size_t size);
+
+struct VdbGridSummary {
+  std::string name, type, grid_class;
+  std::array<double, 3> voxel_size{};
+  std::array<double, 3> first_voxel_centre{};  // world position of index (0,0,0)
+  std::array<int, 3> index_min{}, index_max{};  // active voxels' index bounds
+  std::size_t active_voxels = 0;
+  double min = 0.0, max = 0.0, mean = 0.0;  // of the active voxels (float grids)
+};
+
+// Reads every grid of a VDB file. Throws std::runtime_error naming the file and the problem.
+std::vector<VdbGridSummary> read_vdb_summary(const std::string& path);
+
+// Reads the float grid `grid_name` back into a dense Float32 volume of the given size,
+// sampling index (i, j, k) (tests, round trips). Throws std::runtime_error.
+npr::Volume read_vdb_dense(const std::string& path, const std::string& grid_name, int nx, int ny, int nz);
+
+}  // namespace hfvox::volume

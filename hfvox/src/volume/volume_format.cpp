@@ -1,0 +1,80 @@
+#include "volume/volume_format.h"
+
+#include <unistd.h>
+
+namespace hfvox::volume {
+
+const char* const kVolumeFormatNames = "df3-8, df3-16, df3-32, df3-float, df3-text, vdb";
+
+std::optional<VolumeFormat> parse_volume_format(const std::string& name) {
+  if (name == "df3-8") return VolumeFormat::Df3_8;
+  if (name == "df3-16") return VolumeFormat::Df3_16;
+  if (name == "df3-32") return VolumeFormat::Df3_32;
+  if (name == "df3-float") return VolumeFormat::Df3Float;
+  if (name == "df3-text") return VolumeFormat::Df3Text;
+  if (name == "vdb") return VolumeFormat::Vdb;
+  return std::nullopt;
+}
+
+const char* volume_format_name(VolumeFormat f) {
+  switch (f) {
+    case VolumeFormat::Df3_8: return "df3-8";
+    case VolumeFormat::Df3_16: return "df3-16";
+    case VolumeFormat::Df3_32: return "df3-32";
+    case VolumeFormat::Df3Float: return "df3-float";
+    case VolumeFormat::Df3Text: return "df3-text";
+    case VolumeFormat::Vdb: return "vdb";
+  }
+  return "?";
+}
+
+bool is_df3(VolumeFormat f) { return f != VolumeFormat::Vdb; }
+
+npr::Df3Format df3_format(VolumeFormat f) {
+  npr::Df3Format d;
+  switch (f) {
+    case VolumeFormat::Df3_8: d.kind = npr::Df3Kind::Stock; d.type = npr::SampleType::UInt8; break;
+    case VolumeFormat::Df3_16: d.kind = npr::Df3Kind::Stock; d.type = npr::SampleType::UInt16; break;
+    case VolumeFormat::Df3_32: d.kind = npr::Df3Kind::Stock; d.type = npr::SampleType::UInt32; break;
+    case VolumeFormat::Df3Float:
+    case VolumeFormat::Vdb:
+      d.kind = npr::Df3Kind::Extended;
+      d.type = npr::SampleType::Float32;
+      d.encoding = npr::Df3Encoding::Binary;
+      d.endian = npr::Endian::Little;
+      d.cyclic = false;
+      break;
+    case VolumeFormat::Df3Text:
+      d.kind = npr::Df3Kind::Extended;
+      d.type = npr::SampleType::Float32;
+      d.encoding = npr::Df3Encoding::Text;
+      d.cyclic = false;
+      break;
+  }
+  return d;
+}
+
+SampleCentring centring(VolumeFormat f) {
+  const npr::Df3Format d = df3_format(f);
+  return d.kind == npr::Df3Kind::Stock ? SampleCentring::Vertex : SampleCentring::Voxel;
+}
+
+int max_resolution(VolumeFormat) { return npr::kMaxDf3AxisSize; }
+
+std::uint64_t memory_estimate(VolumeFormat f, std::uint64_t voxels) {
+  const npr::Df3Format d = df3_format(f);
+  const std::uint64_t samples = voxels * std::uint64_t(npr::sampleBytes(d.type));
+  switch (f) {
+    case VolumeFormat::Df3Text: return samples + voxels * 16;  // up to ~16 characters a number
+    case VolumeFormat::Vdb: return samples + voxels * 5;       // dense leaves plus tree overhead
+    default: return 2 * samples;                               // samples + encoded copy
+  }
+}
+
+std::uint64_t physical_memory_bytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || size <= 0) return 0;
+  return std::uint64_t(pages) * std::uint64_t(size);
+}
+
+}  // namespace hfvox::volume

@@ -1,0 +1,41 @@
+// The kinds of volume file hfvox writes, with what each one stores and where its samples sit.
+//
+//   df3-8, df3-16, df3-32  stock DF3, unsigned 8/16/32-bit big-endian samples (readable by stock
+//                          POV-Ray); vertex-centred, as stock's smooth lookups expect
+//   df3-float              extended DF3, [Type] Float [Format] Binary [Endian] Little
+//                          [Cyclic] Off (a bounded plume must not wrap); voxel-centred
+//   df3-text               extended DF3, [Type] Float [Format] Text [Cyclic] Off; voxel-centred
+//   vdb                    OpenVDB FloatGrid "density"; voxel-centred (VDB's own convention)
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "npr/volume.h"
+#include "volume/sample_grid.h"
+
+namespace hfvox::volume {
+
+enum class VolumeFormat { Df3_8, Df3_16, Df3_32, Df3Float, Df3Text, Vdb };
+
+std::optional<VolumeFormat> parse_volume_format(const std::string& name);
+const char* volume_format_name(VolumeFormat f);
+extern const char* const kVolumeFormatNames;  // "df3-8, df3-16, ..." for messages
+
+bool is_df3(VolumeFormat f);
+// How the samples are stored in memory and on disk (VDB: a Float32 volume that is then
+// converted to a grid).
+npr::Df3Format df3_format(VolumeFormat f);
+SampleCentring centring(VolumeFormat f);
+// The largest resolution per axis the format can describe.
+int max_resolution(VolumeFormat f);
+
+// Bytes a voxelize run holds at its peak for one volume of `voxels` samples: the samples, plus
+// the encoded file (DF3) or the grid (VDB) built from them before writing.
+std::uint64_t memory_estimate(VolumeFormat f, std::uint64_t voxels);
+
+// Physical memory of the machine (0 when it cannot be found out).
+std::uint64_t physical_memory_bytes();
+
+}  // namespace hfvox::volume

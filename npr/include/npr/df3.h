@@ -1,0 +1,82 @@
+// Reading and writing DF3 volume files: stock POV-Ray DF3 (8/16/32-bit big-endian) and the
+// extended DF3 of shared/formats/df3-extended.md (Float/Int/Char, Binary/Text, endianness,
+// cyclic flag).
+//
+// Errors. The throwing entries throw npr::Df3Error whose what() is "NAME: problem" (NAME is the
+// file path or the name given with a buffer; a header problem also names the line). They
+// throw nothing else except std::bad_alloc if memory runs out after all size checks passed.
+// The non-throwing entries (tryReadDf3*) catch everything and return the message instead, for
+// POV-Ray's parser, which turns it into a parse error.
+//
+// Safety. The readers never read past the buffer; they check the claimed size against the
+// data (and against options.maxSamples) before allocating anything, so a header claiming
+// 65535^3 samples is refused at once. A file read from disk is first probed by its header
+// and its length, so a lying header never makes the reader load a huge file.
+#ifndef NPR_DF3_H
+#define NPR_DF3_H
+
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "npr/volume.h"
+
+namespace npr {
+
+class Df3Error : public std::runtime_error {
+ public:
+  explicit Df3Error(const std::string& message) : std::runtime_error(message) {}
+};
+
+struct Df3ReadOptions {
+  // Volumes with more samples are refused before allocation (2^31 samples: 8 GiB as float).
+  std::uint64_t maxSamples = std::uint64_t(1) << 31;
+};
+
+// What a file's header says, without the samples (hfvox info; the readers' first step).
+struct Df3Header {
+  Df3Format format;
+  int nx = 0, ny = 0, nz = 0;
+  std::size_t dataOffset = 0;  // byte where the samples start
+};
+
+// True when the bytes start like an extended DF3 ("[Type]", case-insensitive); anything else
+// is taken for a stock DF3.
+bool looksLikeExtendedDf3(const void* data, std::size_t size);
+
+// Parses and validates the header of a file whose first bytes are `data` (at least the first
+// 4 KiB + 6 bytes of the file, or all of it) and whose total length is fileSize. Checks the
+// sizes, the sample-count limit and, for binary data, that fileSize matches exactly.
+// Throws Df3Error.
+Df3Header readDf3Header(const void* data, std::size_t size, std::uint64_t fileSize,
+                        const std::string& name, const Df3ReadOptions& options = {});
+
+// Reads a whole DF3 (either kind) from memory. Throws Df3Error.
+Volume readDf3(const void* data, std::size_t size, const std::string& name,
+               const Df3ReadOptions& options = {});
+// Reads a DF3 file from disk. Throws Df3Error (also for a missing or unreadable file).
+Volume readDf3File(const std::string& path, const Df3ReadOptions& options = {});
+
+// Non-throwing versions: return "" and fill `out` on success, else the error message (and
+// leave `out` unchanged).
+std::string tryReadDf3(const void* data, std::size_t size, const std::string& name,
+                       Volume& out, const Df3ReadOptions& options = {}) noexcept;
+std::string tryReadDf3File(const std::string& path, Volume& out,
+                           const Df3ReadOptions& options = {}) noexcept;
+
+// Encodes a volume as its format() says: stock (header + big-endian samples; UInt8/16/32) or
+// extended (Float/Int/Char, Binary/Text, Little/Big, Cyclic On/Off). Throws Df3Error when the
+// format cannot hold the volume (stock Float32, extended UInt32) or a Float sample is NaN or
+// infinite (a reader would refuse the file). `name` is used in messages only.
+std::vector<std::uint8_t> encodeDf3(const Volume& volume, const std::string& name = "volume");
+
+// Writes encodeDf3(volume) to `path` through a temporary file in the same folder, renamed onto
+// `path` only when complete: a failure leaves no partial file and any previous `path` intact.
+// Throws Df3Error naming the path.
+void writeDf3File(const std::string& path, const Volume& volume);
+
+}  // namespace npr
+
+#endif

@@ -1,0 +1,55 @@
+#include "npr/stroke_style.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace npr {
+namespace {
+
+// A generous bound: wider strokes than this are a typo, and they would cost width^2 per point.
+constexpr double kMaxStrokeWidth = 256.0;
+
+std::string levelName(std::size_t i) { return "npr_strokes entry " + std::to_string(i + 1); }
+
+template <typename T>
+std::string str(T v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+std::optional<std::string> strokeStyleError(const StrokeStyle& style) {
+  if (style.levels.empty()) return "npr_strokes needs at least one [threshold colour width] entry";
+  if (style.levels.size() > 255)
+    return "npr_strokes has " + str(style.levels.size()) + " entries; at most 255 levels fit the level map";
+  for (std::size_t i = 0; i < style.levels.size(); ++i) {
+    const StrokeLevelStyle& l = style.levels[i];
+    if (!std::isfinite(l.width) || l.width <= 0.0f || l.width > kMaxStrokeWidth)
+      return levelName(i) + ": width " + str(l.width) + " must be > 0 and at most " + str(kMaxStrokeWidth) + " pixels";
+    const StrokeColour& c = l.colour;
+    for (float v : {c.red, c.green, c.blue})
+      if (!std::isfinite(v)) return levelName(i) + ": colour component " + str(v) + " is not a finite number";
+    if (!std::isfinite(c.filter) || c.filter < 0.0f || c.filter > 1.0f)
+      return levelName(i) + ": filter " + str(c.filter) + " must be in [0, 1]";
+    if (!std::isfinite(c.transmit) || c.transmit < 0.0f || c.transmit > 1.0f)
+      return levelName(i) + ": transmit " + str(c.transmit) + " must be in [0, 1]";
+    if (c.filter + c.transmit > 1.0f)
+      return levelName(i) + ": filter + transmit = " + str(c.filter + c.transmit) + " must be at most 1";
+  }
+  if (!std::isfinite(style.spacing) || style.spacing < 1.0 || style.spacing > 1e6)
+    return "npr_strokes spacing " + str(style.spacing) + " must be at least 1 (image rows)";
+  if (!std::isfinite(style.keep) || style.keep < 0.0 || style.keep > 1.0)
+    return "npr_strokes keep " + str(style.keep) + " must be in [0, 1]";
+  if (!std::isfinite(style.bend) || style.bend < 0.0 || style.bend > 1.0)
+    return "npr_strokes bend " + str(style.bend) + " must be in [0, 1]";
+  return std::nullopt;
+}
+
+int strokeRowSpacing(const StrokeStyle& style, int level) {
+  return std::max(1, int(std::lround(style.spacing / std::max(1, level))));
+}
+
+}  // namespace npr

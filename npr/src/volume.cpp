@@ -1,0 +1,90 @@
+#include "npr/volume.h"
+
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace npr {
+
+int sampleBytes(SampleType type) {
+  switch (type) {
+    case SampleType::UInt8: return 1;
+    case SampleType::UInt16: return 2;
+    default: return 4;
+  }
+}
+
+double sampleMaxValue(SampleType type) {
+  switch (type) {
+    case SampleType::UInt8: return 255.0;
+    case SampleType::UInt16: return 65535.0;
+    case SampleType::UInt32: return 4294967295.0;
+    default: return 1.0;
+  }
+}
+
+const char* sampleTypeName(SampleType type) {
+  switch (type) {
+    case SampleType::UInt8: return "Char";
+    case SampleType::UInt16: return "Int";
+    case SampleType::UInt32: return "UInt32";
+    default: return "Float";
+  }
+}
+
+Volume::Volume(int nx, int ny, int nz, const Df3Format& format) : format_(format) {
+  for (int n : {nx, ny, nz})
+    if (n < 1 || n > kMaxDf3AxisSize)
+      throw std::invalid_argument("volume size " + std::to_string(n) + " is outside 1.." +
+                                  std::to_string(kMaxDf3AxisSize));
+  if (format.kind == Df3Kind::Stock && format.type == SampleType::Float32)
+    throw std::invalid_argument("a stock DF3 cannot hold Float samples");
+  if (format.kind == Df3Kind::Extended && format.type == SampleType::UInt32)
+    throw std::invalid_argument("an extended DF3 cannot hold 32-bit integer samples");
+  nx_ = nx;
+  ny_ = ny;
+  nz_ = nz;
+  const std::size_t n = sampleCount();
+  switch (format.type) {
+    case SampleType::UInt8: u8_.assign(n, 0); break;
+    case SampleType::UInt16: u16_.assign(n, 0); break;
+    case SampleType::UInt32: u32_.assign(n, 0); break;
+    case SampleType::Float32: f32_.assign(n, 0.0f); break;
+  }
+}
+
+void Volume::setDensity(std::size_t n, double d) {
+  if (format_.type == SampleType::Float32) {
+    f32_[n] = float(d);
+    return;
+  }
+  const double maxv = sampleMaxValue(format_.type);
+  double c = std::isnan(d) ? 0.0 : (d < 0.0 ? 0.0 : (d > 1.0 ? 1.0 : d));
+  setRaw(n, std::uint32_t(std::lround(c * maxv)));
+}
+
+std::uint32_t Volume::raw(std::size_t n) const {
+  switch (format_.type) {
+    case SampleType::UInt8: return u8_[n];
+    case SampleType::UInt16: return u16_[n];
+    case SampleType::UInt32: return u32_[n];
+    default: {
+      std::uint32_t bits;
+      static_assert(sizeof(float) == 4, "IEEE float expected");
+      std::memcpy(&bits, &f32_[n], 4);
+      return bits;
+    }
+  }
+}
+
+void Volume::setRaw(std::size_t n, std::uint32_t v) {
+  switch (format_.type) {
+    case SampleType::UInt8: u8_[n] = std::uint8_t(v); break;
+    case SampleType::UInt16: u16_[n] = std::uint16_t(v); break;
+    case SampleType::UInt32: u32_[n] = v; break;
+    default: std::memcpy(&f32_[n], &v, 4); break;
+  }
+}
+
+}  // namespace npr

@@ -1,0 +1,41 @@
+# hfvox command-line tests
+# Each test runs hfvox once and checks its exit code and output (run_cli.cmake).
+set(CLI_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+macro(hfvox_cli_test name)
+  add_test(NAME hfvox_cli.${name} COMMAND ${CMAKE_COMMAND} ${ARGN} -P ${CLI_DIR}/run_cli.cmake)
+endmacro()
+
+hfvox_cli_test(HelpExitsZeroAndListsTheCommands
+  "-DCMD=$<TARGET_FILE:hfvox>|--help" -DRC=0 "-DOUT=usage: hfvox COMMAND.*check.*eval")
+hfvox_cli_test(VersionExitsZero "-DCMD=$<TARGET_FILE:hfvox>|--version" -DRC=0 "-DOUT=^hfvox [0-9]+[.][0-9]+")
+hfvox_cli_test(AnUnknownOptionIsRefused
+  "-DCMD=$<TARGET_FILE:hfvox>|--bogus" -DRC_NONZERO=1 "-DERR=unknown option '--bogus'")
+hfvox_cli_test(AnUnknownCommandIsRefused
+  "-DCMD=$<TARGET_FILE:hfvox>|frobnicate" -DRC_NONZERO=1 "-DERR=unknown command 'frobnicate'")
+hfvox_cli_test(AnUnknownEvalOptionIsRefused
+  "-DCMD=$<TARGET_FILE:hfvox>|eval|${CLI_DIR}/ball.hf|--bogus" -DRC=2 "-DERR=unknown option '--bogus'")
+hfvox_cli_test(EvalPrintsFThenEveryAttributePerPoint
+  "-DCMD=$<TARGET_FILE:hfvox>|eval|${CLI_DIR}/ball.hf" -DSTDIN=${CLI_DIR}/ball_points.txt -DRC=0
+  -DOUT_FILE=${CLI_DIR}/ball_expected.txt)
+hfvox_cli_test(EvalMarksAPointWithARunTimeErrorAndExitsWith3
+  "-DCMD=$<TARGET_FILE:hfvox>|eval|${CLI_DIR}/ball.hf" -DSTDIN=${CLI_DIR}/ball_error_points.txt -DRC=3
+  "-DOUT=^3 0.5 1\nerror: sqrt-domain\n$" "-DERR=1 point.*sqrt-domain, first at input line 2")
+hfvox_cli_test(EvalNamesTheBadInputLine
+  "-DCMD=$<TARGET_FILE:hfvox>|eval|${CLI_DIR}/ball.hf" -DSTDIN=${CLI_DIR}/ball_bad_points.txt -DRC=1
+  "-DERR=<stdin>:2: error: 'abc' is not a number")
+hfvox_cli_test(EvalNamesAPointWithTooFewCoordinates
+  "-DCMD=$<TARGET_FILE:hfvox>|eval|${CLI_DIR}/ball.hf" -DSTDIN=${CLI_DIR}/ball_short_points.txt -DRC=1
+  "-DERR=<stdin>:1: error: expected 3 coordinates")
+hfvox_cli_test(EvalTakesParametersAndSeed
+  "-DCMD=$<TARGET_FILE:hfvox>|eval|${CLI_DIR}/ball.hf|--param|1|--seed|7|--max-steps|10" -DSTDIN=${CLI_DIR}/ball_points.txt -DRC=0
+  -DOUT_FILE=${CLI_DIR}/ball_expected.txt)
+hfvox_cli_test(EvalRefusesAMissingModelFile
+  "-DCMD=$<TARGET_FILE:hfvox>|eval|${CLI_DIR}/no_such.hf" -DRC=1 "-DERR=no_such.hf: cannot open")
+hfvox_cli_test(CheckListsTheObjectsWithTheirDimensions
+  "-DCMD=$<TARGET_FILE:hfvox>|check|${PROJECT_SOURCE_DIR}/models/steam.hf" -DRC=0 "-DOUT=my_model +x[[]3] a[[]1] s[[]3]")
+hfvox_cli_test(CheckReportsASyntaxErrorWithItsPosition
+  "-DCMD=$<TARGET_FILE:hfvox>|check|${CLI_DIR}/bad.hf" -DRC=1 "-DERR=bad.hf:2:10: error: expected an expression")
+hfvox_cli_test(TapePrintsInstructionCountsWithAndWithoutOptimization
+  "-DCMD=$<TARGET_FILE:hfvox>|tape|${PROJECT_SOURCE_DIR}/models/steam.hf|--outputs|s1"
+  -DRC=0 "-DOUT=call hfconvcurve.*instructions: [0-9]+ [(]optimized[)], [0-9]+ without optimization")
+add_subdirectory(volume)

@@ -1,0 +1,82 @@
+// Google Benchmark of the library functions the steam model spends its time in (thesis Figure
+// 9): hfConvCurve on the 9-segment steam skeleton and hfA_Turbulence(x, 1.5), called through
+// the registry as the interpreter calls them, over the points of a 200^3 grid's slab.
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "lib/cauchy_segments.h"
+#include "lib/library.h"
+#include "lib/noise.h"
+
+namespace hfvox::lib {
+namespace {
+
+std::vector<double> steam_vertices() {
+  std::vector<double> v;
+  for (double y : {-6.0, -5.0, -4.0, -2.0, 0.0, 2.0, 4.0, 6.0, 8.0, 10.0}) v.insert(v.end(), {0.0, y, 0.0});
+  return v;
+}
+
+// Points of one z-slice of the thesis's 200^3 grid over [-8, 8]^3.
+std::vector<double> slice_points() {
+  std::vector<double> p;
+  for (int j = 0; j < 200; ++j)
+    for (int i = 0; i < 200; ++i) p.insert(p.end(), {-8.0 + 16.0 * (i + 0.5) / 200, -8.0 + 16.0 * (j + 0.5) / 200, 0.52});
+  return p;
+}
+
+void BM_ConvCurveSteam(benchmark::State& state) {
+  const Function* f = find_function("hfconvcurve");
+  std::vector<double> v = steam_vertices(), s(9, 1.5), x(3), T = {0.1};
+  const std::vector<double> pts = slice_points();
+  NoiseTables noise;
+  CallContext ctx(&noise);
+  ArrayRef args[4] = {{x.data(), 3}, {v.data(), 30}, {s.data(), 9}, {T.data(), 1}};
+  double sum = 0;
+  for (auto _ : state) {
+    for (size_t k = 0; k < pts.size(); k += 3) {
+      x[0] = pts[k]; x[1] = pts[k + 1]; x[2] = pts[k + 2];
+      sum += f->fn(args, 4, ctx);
+    }
+  }
+  benchmark::DoNotOptimize(sum);
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(pts.size() / 3));
+}
+BENCHMARK(BM_ConvCurveSteam);
+
+void BM_ConvCurveSteamScalarKernel(benchmark::State& state) {
+  std::vector<double> v = steam_vertices(), s(9, 1.5);
+  const std::vector<double> pts = slice_points();
+  detail::PreparedSegments segs;
+  detail::prepare_segments(v.data(), v.data() + 3, s.data(), 9, &segs);
+  double sum = 0;
+  for (auto _ : state) {
+    for (size_t k = 0; k < pts.size(); k += 3) sum += detail::cauchy_segments_scalar(segs, &pts[k]);
+  }
+  benchmark::DoNotOptimize(sum);
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(pts.size() / 3));
+}
+BENCHMARK(BM_ConvCurveSteamScalarKernel);
+
+void BM_TurbulenceSteam(benchmark::State& state) {
+  const Function* f = find_function("hfa_turbulence");
+  std::vector<double> x(3), freq = {state.range(0) / 100.0};
+  const std::vector<double> pts = slice_points();
+  NoiseTables noise;
+  CallContext ctx(&noise);
+  ArrayRef args[2] = {{x.data(), 3}, {freq.data(), 1}};
+  double sum = 0;
+  for (auto _ : state) {
+    for (size_t k = 0; k < pts.size(); k += 3) {
+      x[0] = pts[k]; x[1] = pts[k + 1]; x[2] = pts[k + 2];
+      sum += f->fn(args, 2, ctx);
+    }
+  }
+  benchmark::DoNotOptimize(sum);
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(pts.size() / 3));
+}
+BENCHMARK(BM_TurbulenceSteam)->Arg(150)->Arg(105)->Arg(800);
+
+}  // namespace
+}  // namespace hfvox::lib

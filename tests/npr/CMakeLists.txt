@@ -1,0 +1,18 @@
+# Unit tests of npr
+# Volume layer: DF3 files, density lookup, threshold crossings.
+add_executable(npr_volume_tests
+  df3_roundtrip_tests.cpp
+  df3_rejection_tests.cpp
+  density_lookup_tests.cpp
+  interpolation_average_tests.cpp
+  threshold_crossing_tests.cpp
+  crossing_edge_case_tests.cpp
+  crossing_random_tests.cpp
+  function_crossing_tests.cpp)
+target_link_libraries(npr_volume_tests PRIVATE npr GTest::gtest_main)
+target_include_directories(npr_volume_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(npr_volume_tests PRIVATE -Wall -Wextra)
+gtest_discover_tests(npr_volume_tests TEST_PREFIX "npr.volume." PROPERTIES LABELS "npr;unit")
+
+add_subdirectory(strokes)
+add_subdirectory(media)
