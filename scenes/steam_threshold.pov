@@ -10,10 +10,20 @@
 global_settings { assumed_gamma 1.0 }
 background { rgb 0 }
 
+// For the benchmarks: lights and scattering the cartoon does not show (and must not pay for).
+#ifndef (Steam_Lights) #declare Steam_Lights = 0; #end
+#ifndef (Steam_Scattering) #declare Steam_Scattering = 0; #end
+#for (I, 1, Steam_Lights)
+  light_source { <-20 + 10 * I, 30, -40> rgb 1 }
+#end
+
 box { 0, 1
   texture { pigment { rgbt 1 } }
   interior {
     media {
+      #if (Steam_Scattering)
+        emission 1 scattering { 2, 1 } intervals 20 samples 20, 20 method 3
+      #end
       npr_threshold {
         [0.05 rgb 0.25]
         [0.15 rgb 0.45]

@@ -23,13 +23,82 @@ namespace pov
 // is allocated (2^28 samples: 1 GiB as floats). Documented in README.md.
 static const std::uint64_t kNprMaxDensityFileSamples = std::uint64_t(1) << 28;
 
+// Reads a whole DF3 of either kind from a POV-Ray stream into `out` (the stream is deleted),
+// checking the header (sizes, limits, data length) on its first 4 KiB before reading it all.
+// Returns "" or the error, "NAME: problem".
+std::string Npr_Read_Volume(IStream *file, const std::string& name, npr::Volume& out)
+{
+	file->clearstate();
+	file->seekg(0, IOBase::seek_end);
+	const POV_LONG length = file->tellg();
+	file->seekg(0);
+	if(length < 0)
+	{
+		delete file;
+		return name + ": cannot determine the file's length";
+	}
+	npr::Df3ReadOptions options;
+	options.maxSamples = kNprMaxDensityFileSamples;
+	std::vector<unsigned char> bytes(size_t(std::min<POV_LONG>(length, 4096 + 6)));
+	if(!bytes.empty())
+		file->read(&bytes[0], bytes.size());
+	try
+	{
+		npr::readDf3Header(bytes.empty() ? NULL : &bytes[0], bytes.size(), std::uint64_t(length), name, options);
+	}
+	catch(const npr::Df3Error& e)
+	{
+		delete file;
+		return e.what();
+	}
+	file->seekg(0);
+	bytes.resize(size_t(length));
+	file->read(&bytes[0], bytes.size());
+	delete file;
+	return npr::tryReadDf3(&bytes[0], bytes.size(), name, out, options);
+}
+
+// Puts a volume into a density file's data the way its kind is looked up: an extended volume
+// as Npr_Volume (Type 0), a stock one into stock's own arrays, so stock's lookup reads it.
+void Npr_Store_Volume(DENSITY_FILE *df, npr::Volume& volume)
+{
+	DENSITY_FILE_DATA *data = df->Data;
+	data->Sx = volume.nx();
+	data->Sy = volume.ny();
+	data->Sz = volume.nz();
+	if(volume.kind() == npr::Df3Kind::Extended)
+	{
+		data->Type = 0;
+		data->Npr_Volume = new npr::Volume(std::move(volume));
+		return;
+	}
+	const size_t n = volume.sampleCount();
+	switch(volume.type())
+	{
+		case npr::SampleType::UInt32:
+			data->Type = 4;
+			data->Density32 = reinterpret_cast<unsigned int *>(POV_MALLOC(n * sizeof(unsigned int), "media density file data 32 bit"));
+			std::copy(volume.samples32().begin(), volume.samples32().end(), data->Density32);
+			break;
+		case npr::SampleType::UInt16:
+			data->Type = 2;
+			data->Density16 = reinterpret_cast<unsigned short *>(POV_MALLOC(n * sizeof(unsigned short), "media density file data 16 bit"));
+			std::copy(volume.samples16().begin(), volume.samples16().end(), data->Density16);
+			break;
+		default:
+			data->Type = 1;
+			data->Density8 = reinterpret_cast<unsigned char *>(POV_MALLOC(n * sizeof(unsigned char), "media density file data 8 bit"));
+			std::copy(volume.samples8().begin(), volume.samples8().end(), data->Density8);
+			break;
+	}
+}
+
 bool Npr_Read_Density_File(IStream *file, DENSITY_FILE *df, std::string& error)
 {
 	error.clear();
 	if(file == NULL || df == NULL || df->Data == NULL || df->Data->Name == NULL)
 		return false;
 
-	const std::string name(df->Data->Name);
 	char head[6] = { 0, 0, 0, 0, 0, 0 };
 	file->seekg(0);
 	size_t got = 0;
@@ -45,49 +114,10 @@ bool Npr_Read_Density_File(IStream *file, DENSITY_FILE *df, std::string& error)
 	if(!npr::looksLikeExtendedDf3(head, got))
 		return false;   // a stock DF3: stock's reader handles it
 
-	file->seekg(0, IOBase::seek_end);
-	const POV_LONG length = file->tellg();
-	file->seekg(0);
-	if(length < 0)
-	{
-		error = name + ": cannot determine the file's length";
-		delete file;
-		return true;
-	}
-
-	npr::Df3ReadOptions options;
-	options.maxSamples = kNprMaxDensityFileSamples;
-
-	// Check the header (sizes, limits, data length) on its first 4 KiB before reading it all.
-	std::vector<unsigned char> bytes(std::min<POV_LONG>(length, 4096 + 6));
-	file->read(&bytes[0], bytes.size());
-	try
-	{
-		npr::readDf3Header(&bytes[0], bytes.size(), std::uint64_t(length), name, options);
-	}
-	catch(const npr::Df3Error& e)
-	{
-		error = e.what();
-		delete file;
-		return true;
-	}
-	file->seekg(0);
-	bytes.resize(size_t(length));
-	file->read(&bytes[0], bytes.size());
-
-	npr::Volume* volume = new npr::Volume();
-	error = npr::tryReadDf3(&bytes[0], bytes.size(), name, *volume, options);
-	delete file;
-	if(!error.empty())
-	{
-		delete volume;
-		return true;
-	}
-	df->Data->Npr_Volume = volume;
-	df->Data->Sx = volume->nx();
-	df->Data->Sy = volume->ny();
-	df->Data->Sz = volume->nz();
-	df->Data->Type = 0;
+	npr::Volume volume;
+	error = Npr_Read_Volume(file, std::string(df->Data->Name), volume);
+	if(error.empty())
+		Npr_Store_Volume(df, volume);
 	return true;
 }
 

@@ -20,6 +20,11 @@
 //     close_bottom on|off          draw bottom lines where a region closes below (on)
 //   }
 //
+//   density_file df3 "smoke_%04d.df3" frames F [time T] [interpolate_time on|off]
+//                                time T defaults to the clock; key i of F sits at time i/(F-1);
+//                                on (default): the two neighbouring keys blended linearly,
+//                                off: the nearest key. Only those keys are read.
+//
 // The keywords inside the blocks (crossing, exact, sampled, keep, coherent, bend,
 // close_bottom) are read as words, not reserved, so scenes that use them as identifiers
 // elsewhere keep working; width, spacing and seed are POV-Ray's own reserved words (seed a
@@ -29,6 +34,8 @@
 #include <string>
 
 #include "npr/media_style.h"
+#include "npr/df3.h"
+#include "npr/volume_series.h"
 
 namespace pov
 {
@@ -162,6 +169,74 @@ void Parser::Parse_Npr_Strokes(Media *media)
 	style->strokes = strokes;
 	Npr_FinishStyle(media, style);
 	sceneData->Npr_FramePass = true;
+}
+
+// After `density_file df3 "NAME"`: a key-volume series when `frames` follows (returns true and
+// fills df), else nothing is consumed (returns false: NAME is a plain file).
+bool Parser::Parse_Npr_Density_Series(DENSITY_FILE *df)
+{
+	Get_Token();
+	if(!Npr_TokenIs("frames"))
+	{
+		Unget_Token();
+		return false;
+	}
+	const std::string pattern(df->Data->Name);
+	const DBL frames = Parse_Float();
+	if(!(frames >= 1.0) || frames > 1.0e6 || frames != floor(frames))
+		Error("density_file \"%s\": frames must be a whole number from 1 to 1000000, not %g", pattern.c_str(), frames);
+	DBL time = clockValue;
+	bool interpolate = true;
+	for(;;)
+	{
+		Get_Token();
+		if(Npr_TokenIs("time"))
+			time = Parse_Float();
+		else if(Npr_TokenIs("interpolate_time"))
+			interpolate = Parse_Float() != 0.0;
+		else
+		{
+			Unget_Token();
+			break;
+		}
+	}
+	const npr::SeriesPosition at = npr::seriesPosition((int)frames, time, interpolate);
+	std::string names[2];
+	try
+	{
+		names[0] = npr::seriesFileName(pattern, at.first);
+		names[1] = npr::seriesFileName(pattern, at.second);
+	}
+	catch(const npr::Df3Error& e)
+	{
+		Error("%s", e.what());
+	}
+	npr::Volume keys[2];
+	const int needed = at.weight > 0.0 ? 2 : 1;
+	for(int k = 0; k < needed; k++)
+	{
+		UCS2String ign;
+		IStream *file = Locate_File(this, sceneData, ASCIItoUCS2String(names[k].c_str()), POV_File_Data_DF3, ign, true);
+		if(file == NULL)
+			Error("density_file \"%s\": cannot read key %d of the series, \"%s\"", pattern.c_str(), k == 0 ? at.first : at.second, names[k].c_str());
+		const std::string error = Npr_Read_Volume(file, names[k], keys[k]);
+		if(!error.empty())
+			Error("%s", error.c_str());
+	}
+	if(needed == 2)
+	{
+		try
+		{
+			npr::blendVolumes(keys[0], keys[1], at.weight, names[0], names[1]);
+		}
+		catch(const npr::Df3Error& e)
+		{
+			Error("%s", e.what());
+		}
+		keys[1] = npr::Volume(); // at most two volumes at a time, one once blended
+	}
+	Npr_Store_Volume(df, keys[0]);
+	return true;
 }
 
 }

@@ -1,0 +1,57 @@
+// The thesis's camera turn (section 5.3, Figure 15): the steam model seen by a camera that goes
+// once round the plume about the y axis while the clock runs from 0 to 1. The angle is
+// 360 * clock, so frame 1 (clock 0) and the last frame (clock 1) show the same view and frame k
+// of F is the single picture at clock (k-1)/(F-1): every frame is an independent job.
+// Steam_Turn_Strokes = 1 draws the stroke method (scenes/steam_strokes.pov) instead of the
+// density-threshold cartoon (scenes/steam_threshold.pov); Steam_Turn_Coherent = 0 turns off the
+// strokes' frame-coherent random choices (the thesis's behaviour).
+//
+//   hfvox voxelize models/steam.hf -o steam.df3 --res 200 --bbox -8,-8,-8,8,8,8 --format df3-float
+//   tools/render-frames --out out/steam_turn scenes/steam_turn.pov scenes/steam_turn.ini +L<folder of steam.inc>
+//   (or for one process: povray scenes/steam_turn.ini +L<folder> +Oout/steam_turn/)
+#version 3.7;
+#include "steam.inc"        // steam_File, steam_Transform (written by hfvox)
+
+#ifndef (Steam_Turn_Strokes) #declare Steam_Turn_Strokes = 0; #end
+#ifndef (Steam_Turn_Coherent) #declare Steam_Turn_Coherent = 1; #end
+#declare Steam_Camera_Angle = 360 * clock;
+#include "steam_camera.inc"
+
+global_settings { assumed_gamma 1.0 }
+#if (Steam_Turn_Strokes)
+  background { rgb 1 }
+#else
+  background { rgb 0 }
+#end
+
+box { 0, 1
+  texture { pigment { rgbt 1 } }
+  interior {
+    media {
+      #if (Steam_Turn_Strokes)
+        npr_strokes {
+          [0.05 rgb 0.05 width 1]
+          [0.20 rgb 0.20 width 2]
+          [0.40 rgb 0.30 width 2]
+          [0.60 rgb 0.40 width 3]
+          spacing 6
+          keep 0.6
+          seed 1
+          #if (Steam_Turn_Coherent) coherent on #else coherent off #end
+        }
+      #else
+        npr_threshold {
+          [0.05 rgb 0.25]
+          [0.15 rgb 0.45]
+          [0.30 rgb 0.65]
+          [0.45 rgb 0.85]
+          [0.60 rgb 1.00]
+          crossing exact
+        }
+      #end
+      density { density_file df3 steam_File interpolate 2 }
+    }
+  }
+  hollow
+  transform steam_Transform
+}
