@@ -6,8 +6,8 @@
 //   hfvox voxelize models/steam.hf -o steam.df3 --res 200 --bbox -8,-8,-8,8,8,8 --format df3-8
 //   povray +L<folder of steam.inc> scenes/steam_realistic.pov +W320 +H240
 //
-// Declare Steam_Emission_Only before including it (or pass Declare=Steam_Emission_Only=1) for
-// the faster emission-only variant.
+// Declare=Steam_Emission_Only=1 gives the faster emission-only variant (same sampling, no
+// scattering, no light).
 #version 3.7;
 #include "steam.inc"        // steam_File, steam_Transform (written by hfvox)
 #include "steam_camera.inc" // the view shared by all steam scenes
@@ -28,8 +28,8 @@ box { 0, 1
       emission 1
       #if (!Steam_Emission_Only)
       scattering { 2, 1 }
-      intervals 20 samples 20, 20 method 3
       #end
+      intervals 20 samples 20, 20 method 3
       density { density_file df3 steam_File interpolate 2 frequency 0 }
     }
   }

@@ -12,10 +12,10 @@ box { 0, 1
   interior {
     media {
       npr_threshold {
-        [0.02 rgb 0.30]
-        [0.08 rgb 0.50]
-        [0.16 rgb 0.75]
-        [0.26 rgb 1.00]
+        [0.20 rgb 0.30]
+        [0.40 rgb 0.50]
+        [0.60 rgb 0.75]
+        [0.80 rgb 1.00]
       }
       density { density_file df3 thinsmoke_File interpolate 2 }
     }

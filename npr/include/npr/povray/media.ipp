@@ -9,6 +9,8 @@
 // reaches, composited over what lies behind. Media without npr blocks never get here beyond
 // one pointer test per media in ComputeMedia.
 
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <vector>
 
@@ -29,13 +31,14 @@ class NprMediaBinding
 {
 	public:
 		// The exact path applies when the density is a single density_file pattern whose value
-		// is the file's density itself: no colour/density map, ramp wave, frequency 0 (or 1 with
-		// phase 0 and no sample above 1), and only transformations among its warps.
+		// is the file's density itself: no density map but the default black-to-white one, ramp
+		// wave, frequency 0 (or 1 with phase 0 and no sample above 1), and only transformations
+		// among its warps.
 		NprMediaBinding(const Media& media)
 		{
 			const PIGMENT *density = media.Density;
 			if(density != NULL && density->Next == NULL && density->Type == DENSITY_FILE_PATTERN &&
-			   density->Blend_Map == NULL && density->Wave_Type == RAMP_WAVE &&
+			   Npr_IsIdentityMap(density->Blend_Map) && density->Wave_Type == RAMP_WAVE &&
 			   density->Vals.Density_File != NULL && density->Vals.Density_File->Data != NULL &&
 			   Npr_OnlyTransforms(density->Warps))
 			{
@@ -50,6 +53,8 @@ class NprMediaBinding
 				}
 			}
 			this->density = density;
+			if(std::getenv("HFNPR_STATS") != NULL)
+				std::fprintf(stderr, "hfnpr: npr media density: %s\n", finder ? "density file, exact voxel search" : "general density, sampling with refinement");
 		}
 
 		npr::CrossingResult Find(const npr::MediaStyle& style, const Ray& ray, DBL depth, TraceThreadData *td) const
@@ -100,6 +105,21 @@ class NprMediaBinding
 				const PIGMENT *density;
 				TraceThreadData *td;
 		};
+
+		// No map, or POV-Ray's default grey map (0 -> black, 1 -> white): grey value = density.
+		static bool Npr_IsIdentityMap(const BLEND_MAP *map)
+		{
+			if(map == NULL)
+				return true;
+			if(map->Number_Of_Entries != 2 || map->Type != COLOUR_TYPE)
+				return false;
+			const BLEND_MAP_ENTRY& a = map->Blend_Map_Entries[0];
+			const BLEND_MAP_ENTRY& b = map->Blend_Map_Entries[1];
+			for(int c = 0; c < 5; c++)
+				if(a.Vals.colour[c] != 0.0f || b.Vals.colour[c] != (c < 3 ? 1.0f : 0.0f))
+					return false;
+			return a.value == 0.0f && b.value == 1.0f;
+		}
 
 		static bool Npr_OnlyTransforms(const WARP *warp)
 		{
