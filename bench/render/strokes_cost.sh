@@ -4,7 +4,7 @@
 # HFNPR_STATS is set; the trace time is POV-Ray's "Trace Time".
 #   strokes_cost.sh POVRAY VOLUMES_DIR [W H]
 set -euo pipefail
-povray=$1 volumes=$2 w=${3:-640} h=${4:-480}
+povray=$(readlink -f "$1") volumes=$(readlink -f "$2") w=${3:-640} h=${4:-480}
 here=$(cd "$(dirname "$0")/../.." && pwd)
 out=$(mktemp -d); trap 'rm -rf "$out"' EXIT
 HFNPR_STATS=1 "$povray" +I"$here/scenes/steam_strokes.pov" +O"$out/s.png" +W"$w" +H"$h" -D -P +WT2 \

@@ -6,7 +6,7 @@
 #
 #   threshold_vs_media.sh POVRAY VOLUMES_DIR [W H] [W_THESIS H_THESIS]
 set -euo pipefail
-povray=$1 volumes=$2
+povray=$(readlink -f "$1") volumes=$(readlink -f "$2")
 w=${3:-320} h=${4:-240} tw=${5:-80} th=${6:-60}
 here=$(cd "$(dirname "$0")/../.." && pwd)
 out=$(mktemp -d); trap 'rm -rf "$out"' EXIT

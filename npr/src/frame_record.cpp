@@ -1,6 +1,7 @@
 #include "npr/frame_record.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "npr/stroke_pass.h"
@@ -84,35 +85,69 @@ std::vector<const LevelRecord*> FrameRecord::records() const {
 }
 
 bool FrameRecord::applyPass() {
-  const std::size_t n = std::size_t(width_) * std::size_t(height_);
-  std::vector<float> colour, coverage;
+  bool any = false;
   for (const LevelRecord* r : records()) {
     if (!r->style().strokes) continue;
-    if (colour.empty()) {
-      // Strokes are drawn over the traced colours as over an opaque picture (what the output
-      // file shows without an alpha channel) ...
-      colour.resize(n * 4);
-      for (std::size_t i = 0; i < n; ++i) {
-        for (int c = 0; c < 3; ++c) colour[i * 4 + c] = rgbft_[i * 5 + c];
-        colour[i * 4 + 3] = 1.0f;
-      }
-      // ... and, for the alpha channel, over nothing: the result is each pixel's stroke opacity.
-      coverage.assign(n * 4, 0.0f);
-    }
+    any = true;
+    const StrokeStyle& style = r->style().strokes->style;
     const std::vector<std::uint8_t> levels = r->strokeLevels();
-    const LevelMapView map{levels.data(), width_, height_};
-    applyStrokePass(map, r->style().strokes->style, RgbaImageView{colour.data(), width_, height_});
-    applyStrokePass(map, r->style().strokes->style, RgbaImageView{coverage.data(), width_, height_});
+    std::vector<Stroke> strokes = extractStrokes(LevelMapView{levels.data(), width_, height_}, style);
+
+    // Only the rectangle the kept strokes can touch is converted and drawn: the rest of the
+    // frame is untouched by definition, and fresh full-frame buffers cost more than the strokes.
+    double x0 = width_, y0 = height_, x1 = 0, y1 = 0;
+    for (const Stroke& k : strokes) {
+      if (!k.kept) continue;
+      const double m = 0.5 * k.width + 2.0;
+      for (const StrokePoint& p : {k.start, k.control, k.end}) {
+        x0 = std::min(x0, p.x - m);
+        y0 = std::min(y0, p.y - m);
+        x1 = std::max(x1, p.x + m);
+        y1 = std::max(y1, p.y + m);
+      }
+    }
+    const int left = std::max(0, int(std::floor(x0))), top = std::max(0, int(std::floor(y0)));
+    const int right = std::min(width_, int(std::ceil(x1))), bottom = std::min(height_, int(std::ceil(y1)));
+    if (right <= left || bottom <= top) continue;
+    const int w = right - left, h = bottom - top;
+    changedTop_ = changedTop_ < 0 ? top : std::min(changedTop_, top);
+    changedBottom_ = std::max(changedBottom_, bottom - 1);
+    for (Stroke& k : strokes)
+      for (StrokePoint* p : {&k.start, &k.control, &k.end}) {
+        p->x -= left;
+        p->y -= top;
+      }
+
+    // Strokes go over the traced colours as over an opaque picture (what the output file shows
+    // without an alpha channel) and, for the alpha channel, over nothing: the second image ends
+    // up holding each pixel's stroke opacity.
+    const std::size_t n = std::size_t(w) * std::size_t(h);
+    std::vector<float> colour(n * 4), coverage(n * 4, 0.0f);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const float* src = &rgbft_[(std::size_t(y + top) * std::size_t(width_) + std::size_t(x + left)) * 5];
+        float* dst = &colour[(std::size_t(y) * std::size_t(w) + std::size_t(x)) * 4];
+        dst[0] = src[0];
+        dst[1] = src[1];
+        dst[2] = src[2];
+        dst[3] = 1.0f;
+      }
+    drawStrokes(strokes, style, RgbaImageView{colour.data(), w, h});
+    drawStrokes(strokes, style, RgbaImageView{coverage.data(), w, h});
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        float* dst = &rgbft_[(std::size_t(y + top) * std::size_t(width_) + std::size_t(x + left)) * 5];
+        const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
+        dst[0] = colour[i * 4 + 0];
+        dst[1] = colour[i * 4 + 1];
+        dst[2] = colour[i * 4 + 2];
+        // What a stroke covers is no longer seen through: filter and transmit shrink by its opacity.
+        const float keep = 1.0f - coverage[i * 4 + 3];
+        dst[3] *= keep;
+        dst[4] *= keep;
+      }
   }
-  if (colour.empty()) return false;
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int c = 0; c < 3; ++c) rgbft_[i * 5 + c] = colour[i * 4 + c];
-    // What a stroke covers is no longer seen through: transmit and filter shrink by its opacity.
-    const float keep = 1.0f - coverage[i * 4 + 3];
-    rgbft_[i * 5 + 3] *= keep;
-    rgbft_[i * 5 + 4] *= keep;
-  }
-  return true;
+  return any;
 }
 
 }  // namespace npr

@@ -29,6 +29,16 @@ std::string pov_string(const std::string& s) {
   return out + "\"";
 }
 
+// Text that a printf-style format prints as itself: every '%' doubled.
+std::string printf_literal(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '%') out += '%';
+    out += c;
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string base_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
@@ -76,6 +86,10 @@ std::string pov_include_text(const IncludeSpec& s) {
     t += "#declare " + n + "_Time_Range = <" + num(s.t0) + ", " + num(s.t1) + ">;\n";
     t += "#macro " + n + "_File_At(I) concat(" + pov_string(s.frame_prefix) + ", str(I, -4, 0), " +
          pov_string(s.frame_suffix) + ") #end\n";
+    // The whole series in one name, for `density_file df3 NAME_File_Pattern frames NAME_Frames`:
+    // a literal '%' of the name is doubled so that only the frame number is a conversion.
+    t += "#declare " + n + "_File_Pattern = " + pov_string(printf_literal(s.frame_prefix) + "%04d" +
+                                                       printf_literal(s.frame_suffix)) + ";\n";
   }
   return t;
 }

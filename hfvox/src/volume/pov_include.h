@@ -8,7 +8,8 @@
 //
 // NAME_Transform scales the unit cube (the density_file's domain) to the bbox's size and moves
 // it to the bbox's lower corner. A time series adds NAME_Frames, NAME_Time_Range and the macro
-// NAME_File_At(I) giving frame I's file name.
+// NAME_File_At(I) giving frame I's file name and NAME_File_Pattern, the printf-style name of all
+// frames ("smoke_%04d.df3") that the patched density_file reads as a series.
 #pragma once
 
 #include <string>

@@ -65,12 +65,16 @@ class FrameRecord {
   // After all pixels are traced: draws every style's strokes into the stored image. Returns
   // true when any style has strokes (the image may then have changed).
   bool applyPass();
+  // The rows applyPass changed, first and last (inclusive); -1, -1 when none.
+  int changedTop() const { return changedTop_; }
+  int changedBottom() const { return changedBottom_; }
 
  private:
   int width_, height_;
   mutable std::mutex mutex_;
   std::vector<std::unique_ptr<LevelRecord>> records_;
   std::vector<float> rgbft_;
+  int changedTop_ = -1, changedBottom_ = -1;
 };
 
 }  // namespace npr

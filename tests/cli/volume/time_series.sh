@@ -9,6 +9,7 @@ grep -q '#declare rise_File = "rise_0000.df3";' rise.inc || fail "File"
 grep -q '#declare rise_Frames = 3;' rise.inc || fail "Frames"
 grep -q '#declare rise_Time_Range = <0, 2>;' rise.inc || fail "Time_Range"
 grep -q '#macro rise_File_At(I) concat("rise_", str(I, -4, 0), ".df3") #end' rise.inc || fail "File_At"
+grep -q '#declare rise_File_Pattern = "rise_%04d.df3";' rise.inc || fail "File_Pattern"
 # Frame 1 (t = 1) equals a single volume made with --time 1, and differs from frame 0.
 "$HFVOX" voxelize "$CASES/time_ball.hf" -o t1.df3 --res 16 --bbox $box --time 1 --quiet
 cmp rise_0001.df3 t1.df3 || fail "frame 1 is not the volume at time 1"

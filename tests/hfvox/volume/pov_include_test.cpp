@@ -59,6 +59,26 @@ TEST(PovInclude, ATimeSeriesDeclaresItsFramesTimesAndAFileNameMacro) {
   EXPECT_NE(t.find("#declare smoke_Time_Range = <0, 2.5>;\n"), std::string::npos) << t;
   EXPECT_NE(t.find("#macro smoke_File_At(I) concat(\"smoke_\", str(I, -4, 0), \".df3\") #end\n"), std::string::npos)
       << t;
+  EXPECT_NE(t.find("#declare smoke_File_Pattern = \"smoke_%04d.df3\";\n"), std::string::npos) << t;
+}
+
+TEST(PovInclude, ThePatternOfASeriesDoublesAPercentSignOfTheName) {
+  IncludeSpec s;
+  s.name = "v100_smoke";
+  s.file = "100%smoke_0000.df3";
+  s.frames = 2;
+  s.t1 = 1;
+  s.frame_prefix = "100%smoke_";
+  s.frame_suffix = ".df3";
+  const std::string t = pov_include_text(s);
+  EXPECT_NE(t.find("#declare v100_smoke_File_Pattern = \"100%%smoke_%04d.df3\";\n"), std::string::npos) << t;
+}
+
+TEST(PovInclude, ASingleVolumeHasNoFilePattern) {
+  IncludeSpec s;
+  s.name = "steam";
+  s.file = "steam.df3";
+  EXPECT_EQ(pov_include_text(s).find("_File_Pattern"), std::string::npos);
 }
 
 }  // namespace

@@ -132,5 +132,26 @@ TEST(FrameRecord, StrokesAreDrawnOverTheStoredImageAndMakeItOpaqueWhereTheyCover
   EXPECT_FLOAT_EQ(px[0 * 5 + 4], 1.0f);
 }
 
+
+TEST(FrameRecordChangedRows, ThePassReportsTheRowsItDrewOnAndNothingOutsideThemChanges) {
+  MediaStyle style = strokeStyle();
+  const int w = 60, h = 80;
+  FrameRecord frame(w, h);
+  std::vector<float> grey(std::size_t(w) * h * 5, 0.5f);
+  frame.storePixels(0, 0, w - 1, h - 1, grey.data());
+  for (int y = 30; y < 50; ++y)
+    for (int x = 20; x < 40; ++x) frame.record(&style, x, y, reached(1, 1.0));
+  EXPECT_EQ(frame.changedTop(), -1);
+  ASSERT_TRUE(frame.applyPass());
+  EXPECT_GE(frame.changedTop(), 25);
+  EXPECT_LE(frame.changedTop(), 30);
+  EXPECT_GE(frame.changedBottom(), 49);
+  EXPECT_LE(frame.changedBottom(), 55);
+  const auto& px = frame.pixels();
+  for (int y = 0; y < h; ++y)
+    if (y < frame.changedTop() || y > frame.changedBottom())
+      for (int x = 0; x < w; ++x) ASSERT_EQ(px[(std::size_t(y) * w + x) * 5], 0.5f) << x << "," << y;
+}
+
 }  // namespace
 }  // namespace npr

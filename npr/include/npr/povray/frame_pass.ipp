@@ -43,7 +43,7 @@ static void Npr_StorePixels(ViewData& viewData, const POVRect& rect, const vecto
 	viewData.Npr_Frame->storePixels(rect.left, rect.top, rect.right, rect.bottom, &rgbft[0]);
 }
 
-// After all blocks: strokes, then the render area sent again in strips of rows. With the
+// After all blocks: strokes, then the rows they changed sent again in strips. With the
 // environment variable HFNPR_STATS set, the pass prints its time on stderr (benchmarks).
 static void Npr_FramePass(ViewData& viewData, TaskQueue&)
 {
@@ -58,10 +58,11 @@ static void Npr_FramePass(ViewData& viewData, TaskQueue&)
 		return;
 	const npr::FrameRecord& frame = *viewData.Npr_Frame;
 	const POVRect& area = viewData.GetRenderArea();
+	const int first = max((int)area.top, frame.changedTop()), last = min((int)area.bottom, frame.changedBottom());
 	const int strip = 32;
-	for(int top = (int)area.top; top <= (int)area.bottom; top += strip)
+	for(int top = first; frame.changedTop() >= 0 && top <= last; top += strip)
 	{
-		const int bottom = min(top + strip - 1, (int)area.bottom);
+		const int bottom = min(top + strip - 1, last);
 		vector<POVMSFloat> pixelvector;
 		pixelvector.reserve(size_t(bottom - top + 1) * (area.right - area.left + 1) * 5);
 		for(int y = top; y <= bottom; y++)
