@@ -31,9 +31,12 @@ include(cmake/Dependencies.cmake)
 
 add_subdirectory(npr)
 add_subdirectory(hfvox)
+if(HFNPR_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
-include(cmake/Volumes.cmake)
 if(HFNPR_BUILD_POVRAY)
+  include(cmake/Volumes.cmake)   # render inputs: only a build with the renderer needs them
   include(cmake/PovRay.cmake)
   include(cmake/Demo.cmake)
 endif()

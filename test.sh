@@ -8,4 +8,18 @@ cd "$(dirname "$0")"
 [ -d build ] || { echo "test: no build/ folder: run ./setup.sh first" >&2; exit 1; }
 jobs=$(nproc 2>/dev/null || echo 2)
 cmake --build build -j"$jobs"
-ctest --test-dir build --output-on-failure -j"$jobs" "$@"
+status=0
+ctest --test-dir build --output-on-failure -j"$jobs" "$@" || status=1
+
+# The libraries' and tools' tests once more under AddressSanitizer and UndefinedBehaviorSanitizer,
+# in a second build tree without POV-Ray (label-selected runs of ./test.sh skip it, and so does
+# HFNPR_SKIP_SANITIZERS=1).
+if [ $# -eq 0 ] && [ "${HFNPR_SKIP_SANITIZERS:-0}" != 1 ]; then
+  echo "test: the same tests under ASan and UBSan (build-sanitize/)"
+  cmake -S . -B build-sanitize -DHFNPR_SANITIZE=ON -DHFNPR_BUILD_POVRAY=OFF \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null || exit 1
+  cmake --build build-sanitize -j"$jobs" || exit 1
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+    ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -LE "bench|fuzz" || status=1
+fi
+exit $status

@@ -86,11 +86,21 @@ std::vector<const LevelRecord*> FrameRecord::records() const {
 
 bool FrameRecord::applyPass() {
   bool any = false;
+  // Each style's cartoon outline first, then its strokes on top.
+  struct Pass {
+    StrokeStyle style;
+    std::vector<std::uint8_t> levels;
+  };
+  std::vector<Pass> passes;
   for (const LevelRecord* r : records()) {
-    if (!r->style().strokes) continue;
+    if (r->style().threshold && r->style().threshold->outline)
+      passes.push_back({r->style().outlineStrokeStyle(), r->thresholdLevels()});
+    if (r->style().strokes) passes.push_back({r->style().strokes->style, r->strokeLevels()});
+  }
+  for (const Pass& pass : passes) {
     any = true;
-    const StrokeStyle& style = r->style().strokes->style;
-    const std::vector<std::uint8_t> levels = r->strokeLevels();
+    const StrokeStyle& style = pass.style;
+    const std::vector<std::uint8_t>& levels = pass.levels;
     std::vector<Stroke> strokes = extractStrokes(LevelMapView{levels.data(), width_, height_}, style);
 
     // Only the rectangle the kept strokes can touch is converted and drawn: the rest of the

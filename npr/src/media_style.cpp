@@ -55,6 +55,9 @@ std::string MediaStyle::finalize() {
       return "npr_threshold: crossing sampled needs at least 1 sample, not " +
              std::to_string(threshold->crossing.samples);
     for (const auto& entry : threshold->entries) thresholds.push_back(entry.threshold);
+    if (threshold->outline && !(threshold->outline->width > 0))
+      return "npr_threshold: outline width " + std::to_string(threshold->outline->width) +
+             " must be greater than 0";
   }
   if (strokes) {
     std::string e = checkEntries(strokes->entries, "npr_strokes");
@@ -93,6 +96,21 @@ std::string MediaStyle::finalize() {
   static std::atomic<long> parsed{0};
   sequence = ++parsed;
   return "";
+}
+
+StrokeStyle MediaStyle::outlineStrokeStyle() const {
+  StrokeStyle s;
+  if (!threshold || !threshold->outline) return s;
+  const ThresholdOutline& o = *threshold->outline;
+  StrokeLevelStyle look;
+  look.colour = StrokeColour{o.colour.red, o.colour.green, o.colour.blue, o.colour.filter, o.colour.transmit};
+  look.width = o.width;
+  s.levels.assign(threshold->entries.size(), look);
+  s.spacing = 1.0;  // a contour point on every row: the outline follows the level boundary
+  s.keep = 1.0;
+  s.bend = 0.0;
+  s.closeBottom = true;
+  return s;
 }
 
 }  // namespace npr

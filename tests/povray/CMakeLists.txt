@@ -125,3 +125,10 @@ hfnpr_golden_test(two_plumes two_plumes.pov steam)
 # The realistic steam of Figure 12a (stock media, emission only: the thesis settings take
 # half an hour at this size and are measured by bench/render instead).
 hfnpr_golden_test(steam_realistic_emission steam_realistic.pov steam Declare=Steam_Emission_Only=1)
+
+# npr_threshold's outline: a line on each level boundary, all round, nowhere else.
+add_test(NAME threshold.outline_lies_on_the_level_boundaries
+  COMMAND ${CMAKE_COMMAND} -E env HFNPR_CONE_SCENE=cone_outline.pov
+          ${CMAKE_CURRENT_SOURCE_DIR}/strokes_cone.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
+          $<TARGET_FILE:imgdark> ${CONE_SCENES} ${POVRAY_TEST_OUT}/outline_cone)
+set_tests_properties(threshold.outline_lies_on_the_level_boundaries PROPERTIES LABELS "povray;threshold")

@@ -3,12 +3,14 @@
 # and 50 px around the image centre), both circles are drawn all round, and the paper between
 # and inside them stays white (no bands without npr_threshold).
 #   strokes_cone.sh POVRAY MAKE_VOLUME IMGDARK SCENES OUT [povray options]
+# (HFNPR_CONE_SCENE picks another scene of SCENES: cone_outline.pov checks npr_threshold's outline.)
 set -euo pipefail
 povray=$1 make_volume=$2 imgdark=$3 scenes=$4 out=$5
 shift 5
+scene=${HFNPR_CONE_SCENE:-cone_strokes.pov}
 mkdir -p "$out"; cd "$out"
 "$make_volume" cone cone.df3 64 float
-"$povray" +I"$scenes/cone_strokes.pov" +Ostrokes.png +W240 +H240 -D -P +FN8 "$@" >render.log 2>&1 || { tail -20 render.log; exit 1; }
+"$povray" +I"$scenes/$scene" +Ostrokes.png +W240 +H240 -D -P +FN8 "$@" >render.log 2>&1 || { tail -20 render.log; exit 1; }
 "$imgdark" strokes.png 0.5 >dark.txt
 awk '
   { dx = $1 + 0.5 - 120; dy = $2 + 0.5 - 120; r = sqrt(dx * dx + dy * dy); n++

@@ -62,8 +62,8 @@ class FrameRecord {
   // The records, in the order their styles were first parsed (MediaStyle::sequence).
   std::vector<const LevelRecord*> records() const;
 
-  // After all pixels are traced: draws every style's strokes into the stored image. Returns
-  // true when any style has strokes (the image may then have changed).
+  // After all pixels are traced: draws every style's level outline and strokes into the stored
+  // image. Returns true when any style has one (the image may then have changed).
   bool applyPass();
   // The rows applyPass changed, first and last (inclusive); -1, -1 when none.
   int changedTop() const { return changedTop_; }

@@ -33,10 +33,19 @@ struct ThresholdEntry {
   Rgbft colour;
 };
 
-// npr_threshold { [T1 colour1] ... [Tn colourn]  crossing exact | crossing sampled N }
+// An outline drawn where the cartoon level changes (npr_threshold's `outline C width W`): the
+// boundaries of every level region, drawn by the stroke pass as straight anti-aliased lines.
+struct ThresholdOutline {
+  Rgbft colour;
+  float width = 1.0f;  // pixels, > 0
+};
+
+// npr_threshold { [T1 colour1] ... [Tn colourn]  crossing exact | crossing sampled N
+//                 outline C width W }
 struct ThresholdStyle {
   std::vector<ThresholdEntry> entries;  // strictly increasing thresholds
   CrossingOptions crossing;             // exact (default) or sampled N
+  std::optional<ThresholdOutline> outline;
 };
 
 struct StrokeEntry {
@@ -71,6 +80,11 @@ struct MediaStyle {
   // The npr_threshold level for a merged level reached (0 = none).
   int thresholdLevel(int mergedLevel) const { return thresholdLevelOf.at(mergedLevel); }
   int strokeLevel(int mergedLevel) const { return strokeLevelOf.at(mergedLevel); }
+
+  // The frame pass has work: strokes, or an outline of the cartoon levels.
+  bool needsFramePass() const { return strokes.has_value() || (threshold && threshold->outline); }
+  // The outline as a stroke style: every level's contour, all kept, straight, closed.
+  StrokeStyle outlineStrokeStyle() const;
 };
 
 }  // namespace npr

@@ -143,14 +143,17 @@ TEST(FrameRecordChangedRows, ThePassReportsTheRowsItDrewOnAndNothingOutsideThemC
     for (int x = 20; x < 40; ++x) frame.record(&style, x, y, reached(1, 1.0));
   EXPECT_EQ(frame.changedTop(), -1);
   ASSERT_TRUE(frame.applyPass());
-  EXPECT_GE(frame.changedTop(), 25);
+  // The rows reach past the region by the strokes' bulge (their Bezier control points) and
+  // half-width, not further.
+  EXPECT_GE(frame.changedTop(), 20);
   EXPECT_LE(frame.changedTop(), 30);
   EXPECT_GE(frame.changedBottom(), 49);
-  EXPECT_LE(frame.changedBottom(), 55);
+  EXPECT_LE(frame.changedBottom(), 59);
   const auto& px = frame.pixels();
-  for (int y = 0; y < h; ++y)
-    if (y < frame.changedTop() || y > frame.changedBottom())
-      for (int x = 0; x < w; ++x) ASSERT_EQ(px[(std::size_t(y) * w + x) * 5], 0.5f) << x << "," << y;
+  for (int y = 0; y < h; ++y) {
+    if (y >= frame.changedTop() && y <= frame.changedBottom()) continue;
+    for (int x = 0; x < w; ++x) ASSERT_EQ(px[(std::size_t(y) * w + x) * 5], 0.5f) << x << "," << y;
+  }
 }
 
 }  // namespace

@@ -108,6 +108,39 @@ TEST(MediaStyle, SampledCrossingCarriesItsSampleCount) {
   EXPECT_EQ(m.crossing.samples, 20);
 }
 
+TEST(MediaStyle, AnOutlineNeedsAPositiveWidth) {
+  MediaStyle m;
+  m.threshold = thresholds({0.1, 0.3});
+  m.threshold->outline = ThresholdOutline{};
+  m.threshold->outline->width = 0.0f;
+  EXPECT_NE(m.finalize().find("outline width"), std::string::npos);
+}
+
+TEST(MediaStyle, TheOutlineIsAStrokeStyleThatKeepsEveryStraightLineOnEveryLevel) {
+  MediaStyle m;
+  m.threshold = thresholds({0.1, 0.3, 0.5});
+  m.threshold->outline = ThresholdOutline{};
+  m.threshold->outline->colour.red = 0.25f;
+  m.threshold->outline->width = 1.5f;
+  ASSERT_EQ(m.finalize(), "");
+  EXPECT_TRUE(m.needsFramePass());
+  const StrokeStyle s = m.outlineStrokeStyle();
+  ASSERT_EQ(s.levels.size(), 3u);
+  EXPECT_FLOAT_EQ(s.levels[2].colour.red, 0.25f);
+  EXPECT_FLOAT_EQ(s.levels[0].width, 1.5f);
+  EXPECT_EQ(s.keep, 1.0);
+  EXPECT_EQ(s.bend, 0.0);
+  EXPECT_EQ(s.spacing, 1.0);
+  EXPECT_FALSE(strokeStyleError(s).has_value());
+}
+
+TEST(MediaStyle, WithoutStrokesOrOutlineThereIsNoFramePass) {
+  MediaStyle m;
+  m.threshold = thresholds({0.1});
+  ASSERT_EQ(m.finalize(), "");
+  EXPECT_FALSE(m.needsFramePass());
+}
+
 TEST(CompositeOver, AnOpaqueLevelHidesWhatIsBehind) {
   Rgbft level{0.25f, 0.5f, 0.75f, 0, 0}, behind{1, 0, 1, 0, 1};
   Rgbft out = compositeOver(level, behind);

@@ -8,6 +8,7 @@
 //     [T colour] ...               thresholds strictly increasing, colours may have filter/transmit
 //     crossing exact               (default) every level found, depths to 1e-7 of the segment
 //     crossing sampled N           N evenly spaced samples per segment (the thesis's search)
+//     outline C width W            a line of colour C, W pixels wide, where the level changes
 //   }
 //
 //   npr_strokes {
@@ -101,6 +102,16 @@ void Parser::Parse_Npr_Threshold(Media *media)
 				else
 					Error("npr_threshold: crossing must be 'exact' or 'sampled N'");
 			}
+			else if(Npr_TokenIs("outline"))
+			{
+				npr::ThresholdOutline outline;
+				outline.colour = Npr_ParseColour();
+				Get_Token();
+				if(!Npr_TokenIs("width"))
+					Error("npr_threshold: expected 'width W' after the outline colour");
+				outline.width = (float)Parse_Float();
+				threshold.outline = outline;
+			}
 			else
 			{
 				UNGET
@@ -112,6 +123,8 @@ void Parser::Parse_Npr_Threshold(Media *media)
 
 	style->threshold = threshold;
 	Npr_FinishStyle(media, style);
+	if(threshold.outline)
+		sceneData->Npr_FramePass = true; // the outline is drawn after all pixels are traced
 }
 
 void Parser::Parse_Npr_Strokes(Media *media)
