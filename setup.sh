@@ -22,7 +22,7 @@ packages=(
   libopenimageio-dev openimageio-tools libglm-dev libgtest-dev libgmock-dev libbenchmark-dev
   libsleef-dev libopenvdb-dev libboost-iostreams-dev
   # animation, fuzzing, plots
-  ffmpeg parallel clang libclang-rt-14-dev python3
+  ffmpeg parallel clang libclang-rt-14-dev python3 gnuplot-nox
 )
 
 missing=()

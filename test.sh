@@ -16,10 +16,10 @@ ctest --test-dir build --output-on-failure -j"$jobs" "$@" || status=1
 # HFNPR_SKIP_SANITIZERS=1).
 if [ $# -eq 0 ] && [ "${HFNPR_SKIP_SANITIZERS:-0}" != 1 ]; then
   echo "test: the same tests under ASan and UBSan (build-sanitize/)"
-  cmake -S . -B build-sanitize -DHFNPR_SANITIZE=ON -DHFNPR_BUILD_POVRAY=OFF \
+  cmake -S . -B build-sanitize -DHFNPR_SANITIZE=ON -DHFNPR_BUILD_POVRAY=OFF -DHFNPR_BUILD_BENCH=OFF \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null || exit 1
   cmake --build build-sanitize -j"$jobs" || exit 1
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
-    ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -LE "bench|fuzz" || status=1
+    ctest --test-dir build-sanitize --output-on-failure -j"$jobs" --timeout 600 -LE "bench|fuzz" || status=1
 fi
 exit $status

@@ -139,7 +139,17 @@ void run_instruction(const Instr& in, double* regs, int stride, int w, int n, st
         double x = a[i], y = negate_b ? -b[i] : b[i];
         double s = x * x + y * y;
         double h = (s > 1e-290 && s < 1e290) ? d[i] : safe_hypot(x, y);
-        d[i] = x + y + sign * h;
+        // x + y ± h cancels when x + y and ±h have opposite signs; when |y| is below x's
+        // rounding it gives 0, "on the surface" (1 & -1e-17), though the point is outside.
+        // Where the original's form has lost more than half its digits (|result| < 1e-8 h)
+        // the equal value 2xy / (x + y ∓ h) is used: it keeps the sign and the digits (the
+        // larger argument is divided first: that ratio is about 1/2, nothing underflows).
+        // Elsewhere the original's form, bit for bit.
+        double direct = x + y + sign * h, other = x + y - sign * h;
+        bool cancels = (sign > 0 ? x + y < 0 : x + y > 0) && std::fabs(direct) < 1e-8 * h;
+        bool x_larger = std::fabs(x) >= std::fabs(y);
+        double big = x_larger ? x : y, small = x_larger ? y : x;
+        d[i] = cancels ? 2.0 * ((big / other) * small) : direct;
       }
       break;
     }

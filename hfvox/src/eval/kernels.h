@@ -8,7 +8,8 @@
 //                exp(b log a), error when a < 0
 //   relations    1 or 0; a = b means |a - b| < EPS; and/or/not/if/while test |v| >= EPS
 //   |  &  \      f1 + f2 ± sqrt(f1² + f2²) (alpha = 0); \ is f1 & -f2; the square root is
-//                scaled when f1² + f2² would overflow or underflow
+//                scaled when f1² + f2² would overflow or underflow, and where the sum cancels
+//                (|result| < 1e-8 of the root) it is computed as 2 f1 f2 / (f1 + f2 ∓ root)
 //   mod(a, b)    fmod(round(a), round(b)), error when round(b) = 0
 //   int, frac    integer and fractional part with the sign of the argument (modf)
 //   logd         log10; tan: error when |cos| < EPS (counted as division by zero)

@@ -24,8 +24,19 @@ inline double* array_inout(const ArrayRef* args, int i) { return args[i].data; }
 inline int size(const ArrayRef* args, int i) { return args[i].size; }
 
 // R-functions with alpha = 0, in a form that cannot overflow: sqrt(a^2 + b^2) is std::hypot.
-inline double r_union(double a, double b) { return a + b + std::hypot(a, b); }
-inline double r_intersection(double a, double b) { return a + b - std::hypot(a, b); }
+// Where a + b and the root have opposite signs the sum cancels (1 & -1e-17 would be 0): where
+// that form has lost more than half its digits, the equal value 2ab / (a + b -/+ root) keeps
+// the sign and the digits (as the interpreter's kernels do; the larger argument is divided
+// first, so nothing underflows). Elsewhere the plain form.
+inline double r_combine(double a, double b, double sign) {
+  const double h = std::hypot(a, b), direct = a + b + sign * h;
+  const bool cancels = (sign > 0 ? a + b < 0 : a + b > 0) && std::fabs(direct) < 1e-8 * h;
+  if (!cancels) return direct;
+  const bool a_larger = std::fabs(a) >= std::fabs(b);
+  return 2.0 * (((a_larger ? a : b) / (a + b - sign * h)) * (a_larger ? b : a));
+}
+inline double r_union(double a, double b) { return r_combine(a, b, 1.0); }
+inline double r_intersection(double a, double b) { return r_combine(a, b, -1.0); }
 
 // Replaces a non-finite result (overflow of an intermediate) by a finite fallback.
 inline double finite_or(double v, double fallback) { return std::isfinite(v) ? v : fallback; }

@@ -1,0 +1,202 @@
+#!/usr/bin/env bash
+# What accuracy costs in time (issue 8, part 1). Sweeps, on the analytic cone volume
+# (bench/accuracy/cone.hf, levels known in closed form) and on the steam and thin-smoke models:
+#   voxel resolution 50, 100, 200, 400 per axis; sample width df3-8, df3-16, df3-32 (stock,
+#   vertex-centred) and df3-float (extended, voxel-centred): hfvox samples each where the
+#   renderer looks it up; interpolate 0, 1, 2; crossing exact and crossing sampled N
+#   (N = 5, 10, 20, 40, 80).
+# Not the full product: sweep A is every resolution x every crossing method (df3-float,
+# interpolate 2); sweep B adds interpolate 0 and 1 and sweep C the stock widths, each at every
+# resolution with crossing exact. hfvox's evaluator works in double only (no float batches),
+# so the precision column is always "double".
+#
+# For each setting, in the same run: hfvox voxelize's wall time (sampling and writing the file,
+# 2 threads), POV-Ray's own "Trace Time" (2 threads; parsing and loading the file are not in
+# it), and the error: share of pixels whose level differs and the largest level-boundary
+# displacement in pixels (bench/accuracy/level_error.cpp); for the cone against the closed
+# form, also the disc-radius error in pixels and the depth error of the centre ray's first
+# crossings in voxel units (crossing_depth.cpp, npr's finder on the same volume); for the
+# models against the finest setting (400, df3-float, interpolate 2, crossing exact).
+#
+# Writes OUT/accuracy.csv, OUT/accuracy.png (gnuplot: share of differing pixels against
+# voxelize + render time, one curve per method, Pareto front marked) and prints the table.
+#
+#   bench/accuracy/run.sh [--quick] [--build DIR] [--povray PATH] [--out DIR]
+#
+# Defaults: --build <repo>/build, --povray <build>/bin/povray, --out <repo>/out. --quick: the
+# cone and the steam only, resolutions 50 and 100 (the steam's reference at 200), df3-8 and
+# df3-float, interpolate 1 and 2, crossing exact, sampled 10 and 40, smaller images; files
+# accuracy_quick.csv/.png. Exits non-zero when a step fails or an error measure is missing.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+repo=$(cd "$here/../.." && pwd)
+quick=0 build="$repo/build" povray="" out="$repo/out"
+while (($#)); do
+  case $1 in
+    --quick) quick=1 ;;
+    --build) build=$2; shift ;;
+    --povray) povray=$2; shift ;;
+    --out) out=$2; shift ;;
+    *) echo "run.sh: unknown argument '$1' (usage: run.sh [--quick] [--build DIR] [--povray PATH] [--out DIR])" >&2; exit 2 ;;
+  esac
+  shift
+done
+povray=${povray:-$build/bin/povray}
+hfvox=$build/bin/hfvox
+level_error=$build/bench/bin/accuracy_level_error
+crossing_depth=$build/bench/bin/accuracy_crossing_depth
+for tool in "$povray" "$hfvox" "$level_error" "$crossing_depth"; do
+  [[ -x $tool ]] || { echo "run.sh: $tool is missing: build it first (cmake --build $build)" >&2; exit 2; }
+done
+command -v gnuplot >/dev/null || { echo "run.sh: gnuplot is missing (Debian package gnuplot-nox)" >&2; exit 2; }
+
+if ((quick)); then
+  models=(cone steam) resolutions=(50 100) formats=(df3-8 df3-float) interps=(1 2) crossings=(0 10 40)
+  model_ref_res=200 cone_size=120 model_w=160 model_h=120 name=accuracy_quick
+else
+  models=(cone steam thinsmoke) resolutions=(50 100 200 400) formats=(df3-8 df3-16 df3-32 df3-float)
+  interps=(0 1 2) crossings=(0 5 10 20 40 80)
+  model_ref_res=400 cone_size=240 model_w=320 model_h=240 name=accuracy
+fi
+mkdir -p "$out"
+work=$(mktemp -d "${TMPDIR:-/tmp}/hfnpr-accuracy.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+csv=$out/$name.csv
+tmpcsv=$work/$name.csv
+echo "model,resolution,format,interpolate,crossing,precision,voxelize_s,render_s,differing_share,max_displacement_px,disc_radius_error_px,depth_error_voxels" >"$tmpcsv"
+
+now() { date +%s.%N; }
+elapsed() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", b - a }'; }
+
+# model_setup MODEL: hfvox arguments, the scene, the levels and thresholds of each model.
+model_setup() {
+  case $1 in
+    cone) model_file=$here/cone.hf bbox=0,0,0,1,1,1 range=0,1 scene=$here/cone_accuracy.pov
+          thresholds=0.2,0.5,0.8 w=$cone_size h=$cone_size ;;
+    steam) model_file=$repo/models/steam.hf bbox=-8,-8,-8,8,8,8 range=0,0.25 scene=$here/steam_accuracy.pov
+           thresholds=0.05,0.15,0.30,0.45,0.60 w=$model_w h=$model_h ;;
+    thinsmoke) model_file=$repo/models/thinsmoke.hf bbox=-8,-8,-8,8,8,8 range=0,0.3 scene=$here/thinsmoke_accuracy.pov
+               thresholds=0.02,0.08,0.16,0.26 w=$model_w h=$model_h ;;
+  esac
+  levels=$(awk -F, '{ print NF }' <<<"$thresholds")
+}
+
+# voxelize RES FORMAT: writes $work/vol_RES_FORMAT/vol.df3 (+ vol.inc), sets vox_s.
+voxelize() {
+  local dir=$work/vol_$1_$2
+  mkdir -p "$dir"
+  local t0; t0=$(now)
+  "$hfvox" voxelize "$model_file" -o "$dir/vol.df3" --res "$1" --bbox "$bbox" --format "$2" --range "$range" \
+    --threads 2 --quiet || { echo "run.sh: hfvox voxelize $model_file --res $1 --format $2 failed" >&2; exit 1; }
+  vox_s=$(elapsed "$t0" "$(now)")
+  vox_time[$1_$2]=$vox_s
+}
+
+# render RES FORMAT INTERP CROSSING: renders $work/img_..png, sets render_s and img.
+render() {
+  local dir=$work/vol_$1_$2
+  img=$work/img_$1_$2_$3_$4.png
+  local log=${img%.png}.log
+  # run in the volume's folder: POV-Ray looks for files in the current folder first
+  (cd "$dir" && "$povray" +I"$scene" +O"$img" +W"$w" +H"$h" -D -P +WT2 +L"$dir" File_Gamma=1.0 \
+    Declare=Acc_Interpolate="$3" Declare=Acc_Crossing="$4") >"$log" 2>&1 \
+    || { tail -n 20 "$log" >&2; echo "run.sh: render of $model ($1 $2 interpolate $3 crossing $4) failed" >&2; exit 1; }
+  render_s=$(sed -n 's/.*Trace Time:.*(\([0-9.]*\) seconds).*/\1/p' "$log" | tail -n 1)
+  [[ -n $render_s ]] || { echo "run.sh: no Trace Time in $log" >&2; exit 1; }
+}
+
+# The settings of one model: "RES FORMAT INTERP CROSSING" lines (sweeps A, B, C).
+settings() {
+  local r f i c
+  for r in "${resolutions[@]}"; do
+    for c in "${crossings[@]}"; do echo "$r df3-float 2 $c"; done
+    for i in "${interps[@]}"; do [[ $i == 2 ]] || echo "$r df3-float $i 0"; done
+    for f in "${formats[@]}"; do [[ $f == df3-float ]] || echo "$r $f 2 0"; done
+  done
+}
+
+t_start=$(now)
+for model in "${models[@]}"; do
+  model_setup "$model"
+  declare -A vox_time=()
+  ref_img=""
+  if [[ $model != cone ]]; then  # the reference: the finest setting
+    voxelize "$model_ref_res" df3-float
+    render "$model_ref_res" df3-float 2 0
+    ref_img=$work/ref_$model.png
+    mv "$img" "$ref_img"
+    ref_line="$model,$model_ref_res,df3-float,2,0,double,$vox_s,$render_s,0,0,-,-"
+  fi
+  while read -r res fmt interp cross; do
+    [[ -n ${vox_time[${res}_$fmt]:-} ]] || voxelize "$res" "$fmt"
+    render "$res" "$fmt" "$interp" "$cross"
+    if [[ $model == cone ]]; then
+      read -r share disp disc < <("$level_error" "$levels" "$img" --cone "$thresholds")
+      depth=$("$crossing_depth" "$work/vol_${res}_$fmt/vol.df3" "$interp" "$cross" "$thresholds")
+    else
+      read -r share disp disc < <("$level_error" "$levels" "$img" "$ref_img")
+      depth=-
+    fi
+    [[ -n ${share:-} && -n ${disp:-} ]] || { echo "run.sh: no error measure for $model $res $fmt $interp $cross" >&2; exit 1; }
+    echo "$model,$res,$fmt,$interp,$cross,double,${vox_time[${res}_$fmt]},$render_s,$share,$disp,$disc,$depth" >>"$tmpcsv"
+    rm -f "$img"
+  done < <(settings)
+  # the reference row last, unless the sweep already measured that setting
+  if [[ -n $ref_img ]] && ! grep -q "^$model,$model_ref_res,df3-float,2,0," "$tmpcsv"; then echo "$ref_line" >>"$tmpcsv"; fi
+  rm -rf "$work"/vol_* "$work"/ref_*
+  unset vox_time
+done
+total_s=$(elapsed "$t_start" "$(now)")
+
+# The table (stdout).
+awk -F, -v total="$total_s" 'NR == 1 {
+    printf "%-9s %5s %-9s %3s %-11s %-9s %9s %9s %9s %9s %9s %9s\n", "model", "res", "format", "int", "crossing",
+      "precision", "voxel_s", "render_s", "differ_%", "disp_px", "disc_px", "depth_vox"; next }
+  { c = $5 == 0 ? "exact" : "sampled " $5
+    printf "%-9s %5d %-9s %3d %-11s %-9s %9.3f %9.3f %9.3f %9.2f %9s %9s\n", $1, $2, $3, $4, c, $6, $7, $8, 100 * $9, $10, $11, $12 }
+  END { printf "(precision: hfvox evaluates in double only, no float batches; %d settings in %.0f s)\n", NR - 1, total }' "$tmpcsv"
+
+# The plot: error against time, one curve per method, Pareto front (lowest error for its time).
+plotdata=$work/plot
+mkdir -p "$plotdata"
+for model in "${models[@]}"; do
+  model_setup "$model"
+  # a share of 0 (no pixel differs) is drawn at half a pixel's share, the log axis' floor
+  floor=$(awk -v n=$((w * h)) 'BEGIN { print 50 / n }')
+  awk -F, -v m="$model" -v dir="$plotdata" -v floor="$floor" 'NR > 1 && $1 == m && $9 != "-" && ($9 > 0 || m == "cone") {
+      t = $7 + $8; e = 100 * $9; if (e < floor) e = floor
+      if ($3 == "df3-float" && $4 == 2) key = $5 == 0 ? "exact" : "sampled" $5
+      else if ($3 == "df3-float") key = "exact_interp" $4
+      else key = "exact_" $3
+      printf "%d %.6f %.6f\n", $2, t, e > (dir "/" m "_" key ".dat")
+      print t, e > (dir "/" m "_all.dat") }' "$tmpcsv"
+  sort -g "$plotdata/${model}_all.dat" | awk 'NR == 1 || $2 < best { print; best = $2 }' >"$plotdata/${model}_pareto.dat"
+done
+{
+  echo "set terminal pngcairo size $((${#models[@]} * 560)),520 font ',10'"
+  echo "set output '$work/$name.png'"
+  echo "set multiplot layout 1,${#models[@]}"
+  echo "set logscale xy; set grid; set key top right font ',8'"
+  echo "set xlabel 'voxelize + render time (s, 2 threads)'; set ylabel 'pixels whose level differs (%)'"
+  for model in "${models[@]}"; do
+    model_setup "$model"
+    ref=$([[ $model == cone ]] && echo "closed form" || echo "finest setting")
+    echo "set title \"$model: error against the $ref\\n(points along a curve: resolution $(IFS=,; echo "${resolutions[*]}"); 0 drawn at half a pixel)\""
+    plots=()
+    for f in "$plotdata/${model}"_*.dat; do
+      key=$(basename "$f" .dat); key=${key#"${model}_"}
+      [[ $key == all || $key == pareto ]] && continue
+      label=${key/sampled/sampled }; label=${label/exact_interp/exact, interpolate }; label=${label/exact_df3/exact, df3}
+      [[ $key == exact || $key == sampled* ]] && label="$label (float, interp 2)"
+      plots+=("'$f' using 2:3 with linespoints title '$label'")
+    done
+    plots+=("'$plotdata/${model}_pareto.dat' using 1:2 with steps lw 3 lc rgb 'black' dt 2 title 'Pareto front'")
+    plots+=("'$plotdata/${model}_pareto.dat' using 1:2 with points pt 6 ps 2.5 lc rgb 'black' notitle")
+    (IFS=,; echo "plot ${plots[*]}")
+  done
+  echo "unset multiplot"
+} >"$work/plot.gp"
+gnuplot "$work/plot.gp" || { echo "run.sh: gnuplot failed ($work/plot.gp)" >&2; exit 1; }
+mv "$tmpcsv" "$csv"
+mv "$work/$name.png" "$out/$name.png"
+echo "wrote $csv and $out/$name.png"
