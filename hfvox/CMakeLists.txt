@@ -10,6 +10,11 @@ file(GLOB HFVOX_LIB_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/volume/*.cpp)
 
 add_library(hfvox_core STATIC ${HFVOX_LIB_SOURCES})
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  # g++ compiles this one file for AVX2 through its "#pragma GCC target"; clang has no such
+  # pragma and passes __m256d arguments in registers only when the file is built for AVX2.
+  set_source_files_properties(src/lib/cauchy_segments_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+endif()
 target_include_directories(hfvox_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -1,5 +1,6 @@
 // hfvox stack 'steam*.bmp' -o steam.df3: a stack of slice images back into a DF3 file.
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -30,6 +31,8 @@ const char* kHelp =
     "                    are: slices from `hfvox slice` are vertex-centred (stock DF3's convention)\n"
     "                    unless made with --voxel-centred (extended DF3's)\n"
     "  --bbox B          also write OUT.inc for this box (as voxelize does)\n"
+    "  --max-memory B    refuse stacks whose volume exceeds B bytes (suffix K, M, G; default half\n"
+    "                    of the physical memory), checked before any pixel is read\n"
     "  --quiet           no summary\n";
 
 int run_stack(const std::vector<std::string>& args) {
@@ -38,6 +41,7 @@ int run_stack(const std::vector<std::string>& args) {
   std::string out_path, bbox_text;
   std::optional<volume::VolumeFormat> format;
   bool quiet = false;
+  std::uint64_t max_memory = 0;
   while (!r.done()) {
     std::string a = r.next();
     if (a == "--help" || a == "-h") {
@@ -55,6 +59,8 @@ int run_stack(const std::vector<std::string>& args) {
       bbox_text = r.value(a);
     } else if (a == "--quiet") {
       quiet = true;
+    } else if (a == "--max-memory") {
+      max_memory = parse_bytes(r.value(a), "--max-memory");
     } else if (a.rfind("-", 0) == 0 && a.size() > 1) {
       throw UsageError("unknown option '" + a + "'");
     } else {
@@ -83,17 +89,14 @@ int run_stack(const std::vector<std::string>& args) {
     grid->box = parse_bbox(bbox_text, "--bbox");
     check_output_path(volume::include_path_for(out_path), files);
   }
-  npr::SampleType pixels;
-  try {
-    pixels = volume::slice_stack_sample_type(files.front());
-  } catch (const std::exception& e) {
-    throw UsageError(e.what());
-  }
+  // A damaged or foreign first image is a bad input file like any other slice (exit 1, its
+  // name and the reader's reason), not a usage error.
+  const npr::SampleType pixels = volume::slice_stack_sample_type(files.front());
   if (!format)
     format = pixels == npr::SampleType::UInt8    ? volume::VolumeFormat::Df3_8
              : pixels == npr::SampleType::UInt16 ? volume::VolumeFormat::Df3_16
                                                  : volume::VolumeFormat::Df3Float;
-  const npr::Volume vol = volume::read_slice_stack(files, volume::df3_format(*format));
+  const npr::Volume vol = volume::read_slice_stack(files, volume::df3_format(*format), max_memory);
   npr::writeDf3File(out_path, vol);
   if (grid) {
     grid->res = {vol.nx(), vol.ny(), vol.nz()};

@@ -1,4 +1,4 @@
-// Writers of stock and extended DF3 files; files appear only when complete (temp + rename).
+// Writers of stock and extended DF3 files; files appear only when complete (npr/atomic_file.h).
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -10,6 +10,7 @@
 #include <cstring>
 #include <string>
 
+#include "npr/atomic_file.h"
 #include "npr/df3.h"
 
 namespace npr {
@@ -95,33 +96,12 @@ std::vector<std::uint8_t> encodeDf3(const Volume& v, const std::string& name) {
 
 void writeDf3File(const std::string& path, const Volume& volume) {
   const std::vector<std::uint8_t> data = encodeDf3(volume, path);
-  std::string tmp = path + ".tmp.XXXXXX";
-  int fd = mkstemp(&tmp[0]);
-  if (fd < 0) fail(path, std::string("cannot create a temporary file: ") + std::strerror(errno));
-  std::size_t done = 0;
-  while (done < data.size()) {
-    const ssize_t w = ::write(fd, data.data() + done, data.size() - done);
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) {
-      const int err = errno;
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      fail(path, std::string("write failed: ") + std::strerror(err));
-    }
-    done += std::size_t(w);
-  }
-  // mkstemp creates 0600; give the file the usual rw-r--r-- (reading the umask would change
-  // process-wide state, which a library must not do behind its callers' backs).
-  ::fchmod(fd, 0644);
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    const int err = errno;
-    ::unlink(tmp.c_str());
-    fail(path, std::string("write failed: ") + std::strerror(err));
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    ::unlink(tmp.c_str());
-    fail(path, std::string("cannot rename the temporary file into place: ") + std::strerror(err));
+  try {
+    AtomicFile file(path);  // unnamed until complete: a killed writer leaves nothing
+    file.write(data.data(), data.size());
+    file.commit();
+  } catch (const std::runtime_error& e) {
+    throw Df3Error(e.what());  // already "PATH: problem"
   }
 }
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# tools/render-frames on a tiny scene whose parse appends its frame number to parsed.txt, so
+# tools/render-frames on a tiny scene whose parse appends its frame number to parsed_NNNN.txt, so
 # the test sees every render that happened, whoever ran it.
 #   render_frames.sh two_workers|rerun|keeps_failing|dead_worker|interrupted|bad_arguments
 source "$(dirname "$0")/lib.sh"
@@ -9,7 +9,7 @@ rf=$TOOLS/render-frames
 # frame 2 fails every time while always_fail exists.
 cat > tiny.pov <<POV
 #version 3.7;
-#fopen Parsed "$OUT/parsed.txt" append
+#fopen Parsed concat("$OUT/parsed_", str(frame_number, -4, 0), ".txt") append
 #write (Parsed, frame_number, "\n")
 #fclose Parsed
 #if (frame_number = 3 & file_exists("$OUT/fail_once") & !file_exists("$OUT/fail_once.seen"))
@@ -23,6 +23,9 @@ camera { location <0, 0, -4> look_at 0 }
 light_source { <-3, 3, -3> rgb 1 }
 sphere { <2 * clock - 1, 0, 0>, 0.5 pigment { rgb <1, 0.5, 0.2> } }
 POV
+# One file per frame: two POV-Ray processes appending to one file can lose each other's lines.
+parses_of() { local f; f=$(printf 'parsed_%04d.txt' "$1"); if [ -f "$f" ]; then grep -c . "$f"; else echo 0; fi; }
+all_parses() { cat parsed_*.txt 2>/dev/null | grep -c . || true; }
 # frames_once N REPORTS...: every frame 1..N has its picture, one worker reports it rendered,
 # and it was parsed once plus once per failed attempt reported (a render can fail for reasons
 # of its own, e.g. POV-Ray's thread start-up timing out on a loaded machine; it is re-run).
@@ -33,8 +36,8 @@ frames_once() {
     [ "$(cat "$@" | grep -c "^render-frames: frame $k rendered by")" = 1 ] || fail "frame $k is not reported rendered once"
     local failures
     failures=$(cat "$@" | grep -c "^render-frames: frame $k failed (attempt" || true)
-    [ "$(grep -cx "$k" parsed.txt)" = $((1 + failures)) ] ||
-      fail "frame $k was parsed $(grep -cx "$k" parsed.txt) times with $failures failed attempts"
+    [ "$(parses_of "$k")" = $((1 + failures)) ] ||
+      fail "frame $k was parsed $(parses_of "$k") times with $failures failed attempts"
   done
 }
 case $check in
@@ -48,14 +51,14 @@ case $check in
     wait $p2 || { cat w2.err; fail "worker 2 failed"; }
     frames_once $n w1.out w2.out w1.err w2.err
     [ "$(ls frames/tiny*.png | wc -l)" = $n ] || fail "extra pictures: $(ls frames)"
-    [ "$(cat w1.out w2.out | grep -c 'rendered by')" = $n ] || fail "the workers' reports do not add up to $n frames"
-    parsed=$(wc -l <parsed.txt)
+    [ "$(cat w1.out w2.out | grep -c '^render-frames: frame [0-9]* rendered by')" = $n ] || fail "the workers' reports do not add up to $n frames"
+    parsed=$(all_parses)
     # Each frame is its own clock: frames 1 and 12 differ (the sphere moved).
     if "$IMGCMP" frames/tiny0001.png frames/tiny0012.png >/dev/null; then fail "frames 1 and 12 are equal"; fi
     # A second run finds everything done and renders nothing again.
     "$rf" --povray "$POVRAY" --out frames --frames $n tiny.pov +W40 +H30 >again.out 2>&1 || fail "the second run failed"
-    [ "$(wc -l <parsed.txt)" = "$parsed" ] || fail "the second run rendered frames again"
-    echo "workers: $(grep -c 'rendered by' w1.out) + $(grep -c 'rendered by' w2.out) frames" ;;
+    [ "$(all_parses)" = "$parsed" ] || fail "the second run rendered frames again"
+    echo "workers: $(grep -c '^render-frames: frame [0-9]* rendered by' w1.out) + $(grep -c '^render-frames: frame [0-9]* rendered by' w2.out) frames" ;;
   rerun)
     n=5
     touch fail_once
@@ -88,11 +91,11 @@ case $check in
     grep -q 'frame 2 failed in worker' again.err || { cat again.err; fail "the re-run does not report frame 2"; }
     # ... and --retry-failed renders it once the scene is fixed, and nothing else again.
     rm always_fail
-    before=$(wc -l <parsed.txt)
+    before=$(all_parses)
     "$rf" --povray "$POVRAY" --out frames --frames $n --retry-failed tiny.pov +W40 +H30 >fixed.out 2>fixed.err ||
       { cat fixed.err; fail "--retry-failed did not render frame 2"; }
     [ -s frames/tiny0002.png ] || fail "frame 2 has no picture after --retry-failed"
-    [ "$(($(wc -l <parsed.txt) - before))" = 1 ] || fail "--retry-failed rendered more than frame 2"
+    [ "$(($(all_parses) - before))" = 1 ] || fail "--retry-failed rendered more than frame 2"
     ;;
   dead_worker)
     # A claim left by a worker of this machine that died (here: a pid that does not exist) is

@@ -72,6 +72,12 @@ Tok keyword(const std::string& s) {
 }  // namespace
 
 std::vector<Token> tokenize(std::string_view src, const std::string& file) {
+  // Tokens take ~150 bytes each, so a huge file would exhaust memory (and minutes) before the
+  // parser's size limits see it: refuse it by its length first.
+  if (src.size() > kMaxSourceBytes)
+    throw CompileError(file, 1, 1,
+                       "the file is " + std::to_string(src.size()) + " bytes, more than the " +
+                           std::to_string(kMaxSourceBytes >> 20) + " MiB a model may have");
   std::vector<Token> out;
   size_t i = 0;
   int line = 1, col = 1;

@@ -2,6 +2,7 @@
 // comment that runs to the end of the line.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -29,7 +30,11 @@ struct Token {
 
 const char* token_description(Tok t);  // for "expected ..." messages
 
-// Throws CompileError on a character that starts no token or a malformed number.
+// Longest source accepted (32 MiB: a mesh of a million vertices written out in full).
+inline constexpr std::size_t kMaxSourceBytes = std::size_t(32) << 20;
+
+// Throws CompileError on a character that starts no token, a malformed number, or a source
+// longer than kMaxSourceBytes.
 std::vector<Token> tokenize(std::string_view source, const std::string& file_name);
 
 }  // namespace hfvox::front

@@ -92,7 +92,7 @@ class Parser {
     expect(Tok::RParen, "to close the parameter list");
     expect(Tok::LBrace, "to open the body of '" + o.written_name + "'");
     while (peek().kind == Tok::KwArray) array_decl(o);
-    o.body = statements(o, /*nested=*/false);
+    o.body = statements(o, /*open=*/nullptr);
     // The body ends with `name = expr;`.
     const Token& last = peek();
     if (!(last.kind == Tok::Ident && last.text == o.name)) {
@@ -129,7 +129,9 @@ class Parser {
     expect(Tok::Semicolon, "after the array declaration");
   }
 
-  StmtList statements(const ObjectDef& o, bool nested) {
+  // `open`: the if or while whose body this is (null for the object's body), named when the
+  // object's value turns up inside it, which usually means its endif/endloop is missing.
+  StmtList statements(const ObjectDef& o, const Stmt* open) {
     Depth guard(*this, peek());
     StmtList list;
     while (true) {
@@ -140,9 +142,13 @@ class Parser {
         list.push_back(while_statement(o));
       } else if (t.kind == Tok::Ident) {
         if (t.text == o.name) {
-          if (nested)
+          if (open) {
+            const bool is_if = open->kind == Stmt::Kind::If;
             fail(t, "the object's value '" + o.written_name +
-                        " = ...;' must be the last statement of the body, not inside if or while");
+                        " = ...;' must be the last statement of the body, not inside the '" +
+                        (is_if ? "if" : "while") + "' of line " + std::to_string(open->pos.line) +
+                        " (is its '" + (is_if ? "endif" : "endloop") + "' missing?)");
+          }
           return list;
         }
         list.push_back(assignment());
@@ -160,10 +166,10 @@ class Parser {
     s->pos = next().pos;
     s->value = condition();
     expect(Tok::KwThen, "after the condition of 'if'");
-    s->body = statements(o, true);
+    s->body = statements(o, s.get());
     if (accept(Tok::KwElse)) {
       s->has_else = true;
-      s->else_body = statements(o, true);
+      s->else_body = statements(o, s.get());
       if (peek().kind != Tok::KwEndif) fail(peek(), "expected 'endif' to close the 'if', found " + found(peek()));
     } else if (peek().kind != Tok::KwEndif) {
       fail(peek(), "expected 'else' or 'endif', found " + found(peek()));
@@ -179,7 +185,7 @@ class Parser {
     s->pos = next().pos;
     s->value = condition();
     expect(Tok::KwLoop, "after the condition of 'while'");
-    s->body = statements(o, true);
+    s->body = statements(o, s.get());
     if (peek().kind != Tok::KwEndloop) fail(peek(), "expected 'endloop' to close the 'while', found " + found(peek()));
     next();
     expect(Tok::Semicolon, "after 'endloop'");

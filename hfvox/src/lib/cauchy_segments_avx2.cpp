@@ -3,7 +3,12 @@
 // of the rest of the build. It calls no inline C++ function (it works on raw rows), so no inline
 // function compiled here for AVX2 can be picked by the linker for code that runs without the
 // check.
+// g++ takes the target from this pragma; clang has none, and would pass __m256d arguments to
+// SLEEF on the stack unless the whole file is compiled for AVX2, so hfvox/CMakeLists.txt gives
+// this file -mavx2 -mfma under clang.
+#if !defined(__clang__)
 #pragma GCC target("avx2,fma")
+#endif
 
 #include <immintrin.h>
 

@@ -1,7 +1,7 @@
-// Files that appear only when complete: the writer fills a temporary file beside the target
-// (same folder, so the rename cannot cross file systems), which is renamed onto the target
-// only after the writer returned; on any failure the temporary file is removed and a previous
-// target is left as it was.
+// Files that appear only when complete, through npr::AtomicFile (npr/atomic_file.h): the writer
+// fills an unnamed temporary file in the target's folder (Linux O_TMPFILE, reached by the name
+// /proc/self/fd/N), which is put in place as the target only after the writer returned; on any
+// failure, or if the process is killed, nothing is left and a previous target stays intact.
 #pragma once
 
 #include <functional>
@@ -9,12 +9,8 @@
 
 namespace hfvox::volume {
 
-// "DIR/NAME.tmp-PID-N": does not end in the target's extension, so a glob of finished files
-// ('steam*.bmp') never picks it up.
-std::string temporary_name_for(const std::string& path);
-
-// Calls write(temporary_path), then renames it onto `path`. Rethrows what write throws; throws
-// std::runtime_error naming `path` when the rename fails.
+// Calls write(temporary_path), then puts the file in place as `path`. Rethrows what write
+// throws; throws std::runtime_error naming `path` when the temporary cannot be made or placed.
 void write_atomically(const std::string& path, const std::function<void(const std::string&)>& write);
 
 // Writes `text` to `path` atomically.

@@ -5,6 +5,7 @@
 // `hfvox stack` pay for it.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,8 @@ namespace hfvox::volume {
 
 struct SliceImageIo {
   void (*write)(const npr::Volume& volume, const std::vector<std::string>& names);
-  npr::Volume (*read)(const std::vector<std::string>& files, const npr::Df3Format& format);
+  // max_bytes: the largest volume read_slice_stack may allocate (0: half of the physical memory).
+  npr::Volume (*read)(const std::vector<std::string>& files, const npr::Df3Format& format, std::uint64_t max_bytes);
   npr::SampleType (*sample_type)(const std::string& first_file);
 };
 

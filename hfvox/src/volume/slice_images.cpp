@@ -65,8 +65,9 @@ void write_slice_images(const npr::Volume& volume, const std::vector<std::string
   slice_image_io().write(volume, names);
 }
 
-npr::Volume read_slice_stack(const std::vector<std::string>& files, const npr::Df3Format& format) {
-  return slice_image_io().read(files, format);
+npr::Volume read_slice_stack(const std::vector<std::string>& files, const npr::Df3Format& format,
+                             std::uint64_t max_bytes) {
+  return slice_image_io().read(files, format, max_bytes);
 }
 
 npr::SampleType slice_stack_sample_type(const std::string& first_file) {

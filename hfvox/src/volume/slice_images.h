@@ -9,6 +9,7 @@
 // so a stack read back gives the same volume.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -35,8 +36,11 @@ std::vector<std::string> expand_slice_pattern(const std::string& pattern);
 // Reads a slice stack (one image per z, all the same size; the first channel of each) into a
 // volume of `format`. Integer pixels of the format's own width are copied exactly; other
 // combinations convert through the density in [0,1] (rounded to the nearest raw value).
-// Throws std::runtime_error naming the file that is unreadable or of a different size.
-npr::Volume read_slice_stack(const std::vector<std::string>& files, const npr::Df3Format& format);
+// Throws std::runtime_error naming the file that is unreadable or of a different size, or the
+// first file when the volume would need more than max_bytes (0: half of the physical memory),
+// before allocating it.
+npr::Volume read_slice_stack(const std::vector<std::string>& files, const npr::Df3Format& format,
+                             std::uint64_t max_bytes = 0);
 
 // The sample type of the first file's pixels (UInt8, UInt16, or Float32 for anything else).
 npr::SampleType slice_stack_sample_type(const std::string& first_file);

@@ -1,9 +1,12 @@
 // The OpenImageIO side of slice images, built as a module that hfvox loads only when a
 // command reads or writes images (slice_image_io.h says why).
 #include <OpenImageIO/imageio.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
+#include <new>
 #include <stdexcept>
 
 #include "volume/atomic_output.h"
@@ -77,7 +80,7 @@ npr::SampleType first_sample_type(const std::string& first_file) {
   return npr::SampleType::Float32;
 }
 
-npr::Volume read_stack(const std::vector<std::string>& files, const npr::Df3Format& format) {
+npr::Volume read_stack(const std::vector<std::string>& files, const npr::Df3Format& format, std::uint64_t max_bytes) {
   if (files.empty()) throw std::runtime_error("no slice images given");
   if (files.size() > std::size_t(npr::kMaxDf3AxisSize))
     throw std::runtime_error(files.front() + ": " + std::to_string(files.size()) + " slices, more than 65535");
@@ -95,7 +98,22 @@ npr::Volume read_stack(const std::vector<std::string>& files, const npr::Df3Form
       if (nx < 1 || ny < 1 || nx > npr::kMaxDf3AxisSize || ny > npr::kMaxDf3AxisSize)
         throw std::runtime_error(name + ": image size " + std::to_string(nx) + "x" + std::to_string(ny) +
                                  " is outside 1..65535");
-      vol = npr::Volume(nx, ny, int(files.size()), format);
+      // Refused before allocating: a 100-byte PNG can claim 65535 x 65535 pixels.
+      const double bytes = double(nx) * ny * double(files.size()) * npr::sampleBytes(format.type);
+      const bool given = max_bytes > 0;
+      const double limit =
+          given ? double(max_bytes) : double(::sysconf(_SC_PHYS_PAGES)) * double(::sysconf(_SC_PAGE_SIZE)) / 2;
+      const std::string needs = name + ": " + std::to_string(files.size()) + " slices of " + std::to_string(nx) + "x" +
+                                std::to_string(ny) + " need about " + std::to_string(std::uint64_t(bytes / 1048576)) +
+                                " MiB, more than ";
+      if (limit > 0 && bytes > limit)
+        throw std::runtime_error(needs + "the limit of " + std::to_string(std::uint64_t(limit / 1048576)) +
+                                 (given ? " MiB (--max-memory)" : " MiB (half of the physical memory)"));
+      try {
+        vol = npr::Volume(nx, ny, int(files.size()), format);
+      } catch (const std::bad_alloc&) {
+        throw std::runtime_error(needs + "can be allocated");
+      }
     } else if (spec.width != nx || spec.height != ny) {
       throw std::runtime_error(name + ": the image is " + std::to_string(spec.width) + "x" +
                                std::to_string(spec.height) + ", the first slice (" + files.front() + ") is " +

@@ -1,0 +1,57 @@
+// Fuzz target: our DF3 reader as the patched POV-Ray calls it.
+//
+// npr/include/npr/povray/density_file.ipp (Npr_Read_Density_File, compiled inside POV-Ray's
+// pattern.cpp) does, for a density_file: read the first 6 bytes and ask looksLikeExtendedDf3
+// (no: stock's reader takes the file); else readDf3Header on the first min(length, 4096 + 6)
+// bytes with maxSamples = 2^28 (any Df3Error becomes a parse error); then tryReadDf3 on the
+// whole file with the same options. This harness makes the same calls in the same order on
+// the same prefixes, without POV-Ray's stream classes (IStream just hands over these bytes).
+//
+// Properties: no crash, no exception escapes (POV-Ray's parser would abort), every refusal
+// names the file, and a file whose header passed is either read or refused with a message.
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "npr/df3.h"
+
+namespace {
+
+// The glue's limit (kNprMaxDensityFileSamples in density_file.ipp).
+constexpr std::uint64_t kPovrayMaxSamples = std::uint64_t(1) << 28;
+
+void require(bool ok, const char* what) {
+  if (!ok) {
+    std::fprintf(stderr, "property violated: %s\n", what);
+    std::abort();
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string name = "scene_volume.df3";
+  if (!npr::looksLikeExtendedDf3(data, std::min<std::size_t>(size, 6))) return 0;  // stock's reader
+
+  npr::Df3ReadOptions options;
+  options.maxSamples = kPovrayMaxSamples;
+  const std::size_t head = std::min<std::size_t>(size, 4096 + 6);
+  try {
+    npr::readDf3Header(data, head, size, name, options);
+  } catch (const npr::Df3Error& e) {
+    require(std::string(e.what()).rfind(name, 0) == 0, "a header error names the file");
+    return 0;
+  }
+  npr::Volume volume;
+  const std::string error = npr::tryReadDf3(data, size, name, volume, options);
+  if (!error.empty()) {
+    require(error.rfind(name, 0) == 0, "a read error names the file");
+    return 0;
+  }
+  require(volume.nx() >= 1 && volume.ny() >= 1 && volume.nz() >= 1, "an accepted volume has samples");
+  require(volume.sampleCount() <= kPovrayMaxSamples, "an accepted volume is within the limit");
+  return 0;
+}

@@ -1,0 +1,48 @@
+// Output files that appear only complete, even when the writer is killed (SIGKILL) mid-write.
+//
+// The data goes into an unnamed file (Linux O_TMPFILE) in the target's folder: it is in no
+// directory, so a killed writer leaves nothing (the kernel frees it). commit() links it under
+// a hidden name beside the target and renames that onto the target, both within microseconds,
+// so a previous target stays intact until the new one replaces it whole. Where the file system
+// has no O_TMPFILE (some network and FUSE file systems), a named hidden temporary
+// ".NAME.tmp-PID-N" is written instead; one left by a killed writer (or a kill between link and
+// rename) is removed by the next AtomicFile for the same target, once its process is gone.
+#ifndef NPR_ATOMIC_FILE_H
+#define NPR_ATOMIC_FILE_H
+
+#include <cstddef>
+#include <string>
+
+namespace npr {
+
+class AtomicFile {
+ public:
+  // Creates the temporary file beside `path`. Throws std::runtime_error naming `path`.
+  explicit AtomicFile(const std::string& path);
+  ~AtomicFile();  // discards the temporary file unless commit() succeeded
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  int fd() const { return fd_; }
+  // A name that opens the temporary file, for writers that take a file name (OpenImageIO,
+  // OpenVDB): /proc/self/fd/N for an unnamed file, else the temporary's own name.
+  const std::string& writePath() const { return writePath_; }
+  // Writes all of `data` at the current offset of fd(). Throws std::runtime_error naming path.
+  void write(const void* data, std::size_t size);
+  // Flushes the file to disk and puts it in place as `path`. Throws std::runtime_error naming
+  // `path` (the temporary is then discarded and a previous `path` left as it was).
+  void commit();
+
+  // The prefix of the hidden temporary names for `path` (".NAME.tmp-" in its folder).
+  static std::string temporaryPrefix(const std::string& path);
+
+ private:
+  std::string path_, dir_, namedTemp_, writePath_;
+  int fd_ = -1;
+  bool unnamed_ = false;
+  bool committed_ = false;
+};
+
+}  // namespace npr
+
+#endif

@@ -1,0 +1,124 @@
+#include "npr/atomic_file.h"
+
+#include <dirent.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace npr {
+namespace {
+
+[[noreturn]] void fail(const std::string& path, const std::string& problem, int err) {
+  throw std::runtime_error(path + ": " + problem + ": " + std::strerror(err));
+}
+
+std::string folderOf(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  if (slash == std::string::npos) return ".";
+  if (slash == 0) return "/";
+  return path.substr(0, slash);
+}
+
+std::string baseOf(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+std::string uniqueTemporary(const std::string& path) {
+  static std::atomic<unsigned> counter{0};
+  return AtomicFile::temporaryPrefix(path) + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+}
+
+// Removes the hidden temporaries of `path` whose writer process no longer exists.
+void removeStaleTemporaries(const std::string& path) {
+  const std::string dir = folderOf(path);
+  const std::string prefix = baseOf(AtomicFile::temporaryPrefix(path));
+  DIR* d = ::opendir(dir.c_str());
+  if (!d) return;
+  while (const dirent* e = ::readdir(d)) {
+    const std::string name = e->d_name;
+    if (name.compare(0, prefix.size(), prefix) != 0) continue;
+    char* end = nullptr;
+    const long pid = std::strtol(name.c_str() + prefix.size(), &end, 10);
+    if (pid <= 0 || *end != '-') continue;
+    if (::kill(pid_t(pid), 0) != 0 && errno == ESRCH) ::unlink((dir + "/" + name).c_str());
+  }
+  ::closedir(d);
+}
+
+}  // namespace
+
+std::string AtomicFile::temporaryPrefix(const std::string& path) {
+  const std::string dir = folderOf(path);
+  return (dir == "." && path.find('/') == std::string::npos ? std::string() : dir + "/") + "." + baseOf(path) +
+         ".tmp-";
+}
+
+AtomicFile::AtomicFile(const std::string& path) : path_(path), dir_(folderOf(path)) {
+  removeStaleTemporaries(path_);
+  fd_ = ::open(dir_.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644);
+  if (fd_ >= 0) {
+    unnamed_ = true;
+    writePath_ = "/proc/self/fd/" + std::to_string(fd_);
+    return;
+  }
+  if (errno != EOPNOTSUPP && errno != EISDIR && errno != EINVAL && errno != ENOENT) {
+    // ENOENT: a kernel or file system without O_TMPFILE may report the flag so; a missing
+    // folder then fails again below with its own message.
+    fail(path_, "cannot create a temporary file in " + dir_, errno);
+  }
+  namedTemp_ = uniqueTemporary(path_);
+  fd_ = ::open(namedTemp_.c_str(), O_CREAT | O_EXCL | O_WRONLY | O_CLOEXEC, 0644);
+  if (fd_ < 0) fail(path_, "cannot create a temporary file", errno);
+  writePath_ = namedTemp_;
+}
+
+AtomicFile::~AtomicFile() {
+  if (fd_ >= 0) ::close(fd_);
+  if (!committed_ && !namedTemp_.empty()) ::unlink(namedTemp_.c_str());
+}
+
+void AtomicFile::write(const void* data, std::size_t size) {
+  const char* p = static_cast<const char*>(data);
+  std::size_t done = 0;
+  while (done < size) {
+    const ssize_t w = ::write(fd_, p + done, size - done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) fail(path_, "write failed", w < 0 ? errno : ENOSPC);
+    done += std::size_t(w);
+  }
+}
+
+void AtomicFile::commit() {
+  if (::fsync(fd_) != 0) fail(path_, "write failed", errno);
+  if (unnamed_) {
+    // Give the finished file a hidden name beside the target, then rename it over the target
+    // (linkat cannot replace an existing file). The name carries our PID, so that a kill
+    // between the two steps leaves a file that the next writer of `path` removes.
+    namedTemp_ = uniqueTemporary(path_);
+    if (::linkat(AT_FDCWD, writePath_.c_str(), AT_FDCWD, namedTemp_.c_str(), AT_SYMLINK_FOLLOW) != 0 &&
+        ::linkat(fd_, "", AT_FDCWD, namedTemp_.c_str(), AT_EMPTY_PATH) != 0) {
+      const int err = errno;
+      namedTemp_.clear();
+      fail(path_, "cannot give the finished file a name", err);
+    }
+  }
+  if (::close(fd_) != 0) {
+    fd_ = -1;
+    fail(path_, "write failed", errno);
+  }
+  fd_ = -1;
+  if (std::rename(namedTemp_.c_str(), path_.c_str()) != 0)
+    fail(path_, "cannot move the finished file into place", errno);
+  committed_ = true;
+}
+
+}  // namespace npr

@@ -1,0 +1,221 @@
+# The bad-input corpus (issue 9): each case is an input (tests/bad/inputs, tests/bad/scenes, or
+# made at test time by make_input.sh), the command that reads it, the exit code and a substring
+# of the message it must give. run_case.sh also fails a case that hangs, that needs more memory
+# than --memory-mb, or that leaves any file behind.
+set(BAD_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+set(IN ${BAD_DIR}/inputs)
+set(HFVOX $<TARGET_FILE:hfvox>)
+# AddressSanitizer reserves terabytes of address space, so sanitized builds cannot run under
+# ulimit -v: there run_case.sh skips --memory-mb (ASan itself then reports a huge allocation).
+set(BAD_SANITIZED 0)
+if(HFNPR_SANITIZE OR HFNPR_FUZZ)
+  set(BAD_SANITIZED 1)
+endif()
+
+# bad_case(NAME [run_case.sh options] -- COMMAND ARGS...)
+function(bad_case name)
+  add_test(NAME bad.${name} COMMAND bash ${BAD_DIR}/run_case.sh ${ARGN})
+  set_tests_properties(bad.${name} PROPERTIES LABELS "bad" ENVIRONMENT "BAD_DIR=${BAD_DIR};HFVOX=${HFVOX};BAD_SANITIZED=${BAD_SANITIZED}")
+endfunction()
+
+# ---- HyperFun models: hfvox check exits 1 with file:line:column and the problem ----
+bad_case(AnUnterminatedIfIsNamedAtTheEndOfTheFile --exit 1
+  --message "unterminated_if.hf:6:1: error: expected 'else' or 'endif', found end of file"
+  -- ${HFVOX} check ${IN}/unterminated_if.hf)
+bad_case(AnUnterminatedWhileIsNamedByItsLine --exit 1
+  --message "unterminated_while.hf:6:3: error:" --message "not inside the 'while' of line 4 (is its 'endloop' missing?)"
+  -- ${HFVOX} check ${IN}/unterminated_while.hf)
+bad_case(AnUnterminatedBodyIsNamed --exit 1
+  --message "unterminated_body.hf:4:1: error: expected '}' to close the body of 'my_model'"
+  -- ${HFVOX} check ${IN}/unterminated_body.hf)
+bad_case(AnUnclosedParenthesisIsNamed --exit 1
+  --message "unclosed_parenthesis.hf:3:20: error: expected ')' to close the parenthesis, found '"
+  -- ${HFVOX} check ${IN}/unclosed_parenthesis.hf)
+bad_case(AnUnknownFunctionIsNamed --exit 1
+  --message "unknown_function.hf:3:14: error: unknown function 'hfnosuchthing'"
+  -- ${HFVOX} check ${IN}/unknown_function.hf)
+bad_case(ABuiltinWithTooManyArgumentsIsNamed --exit 1
+  --message "builtin_argument_count.hf:3:14: error: 'sqrt' takes 1 argument, found 2"
+  -- ${HFVOX} check ${IN}/builtin_argument_count.hf)
+bad_case(ALibraryCallWithTooFewArgumentsIsNamed --exit 1
+  --message "library_argument_count.hf:5:14: error: 'hfsphere' takes 3 arguments, found 2"
+  -- ${HFVOX} check ${IN}/library_argument_count.hf)
+bad_case(ANumberWhereAnArrayIsNeededIsNamed --exit 1
+  --message "scalar_for_array.hf:3:26: error: the second argument of 'hfsphere' must be an array name"
+  -- ${HFVOX} check ${IN}/scalar_for_array.hf)
+bad_case(AnArrayWhereANumberIsNeededIsNamed --exit 1
+  --message "array_for_scalar.hf:5:29: error: the third argument of 'hfsphere' is a number, but 'c' is an array"
+  -- ${HFVOX} check ${IN}/array_for_scalar.hf)
+bad_case(AnObjectCallingItselfIsRefused --exit 1
+  --message "recursion.hf:3:14: error: object 'my_model' calls itself"
+  -- ${HFVOX} check ${IN}/recursion.hf)
+bad_case(ObjectsCallingEachOtherAreRefused --exit 1
+  --message "mutual_recursion.hf:6:10: error: object 'ping' calls itself (directly or through other objects)"
+  -- ${HFVOX} check ${IN}/mutual_recursion.hf)
+bad_case(AnArrayOfSize0IsRefused --exit 1
+  --message "array_size_0.hf:3:11: error: the size of v[] must be a whole number from 1 to 1000000, found 0"
+  -- ${HFVOX} check ${IN}/array_size_0.hf)
+bad_case(AnArrayOfSize1e9IsRefusedWithoutAllocating --exit 1 --memory-mb 1000
+  --message "array_size_1e9.hf:3:11: error: the size of v[] must be a whole number from 1 to 1000000, found 1000000000"
+  -- ${HFVOX} check ${IN}/array_size_1e9.hf)
+bad_case(AConstantIndexOutOfRangeIsRefused --exit 1
+  --message "index_out_of_range.hf:3:16: error: index 4 is out of range for x[3] (indices run from 1 to 3)"
+  -- ${HFVOX} check ${IN}/index_out_of_range.hf)
+bad_case(AnAttributeTheObjectLacksIsRefused --exit 1
+  --message "attribute_out_of_range.hf:3:5: error: index 3 is out of range for s[2]"
+  -- ${HFVOX} check ${IN}/attribute_out_of_range.hf)
+bad_case(ANonAsciiByteIsNamedByItsValue --exit 1 --make non_ascii non_ascii.hf
+  --message "non_ascii.hf:2:16: error: unexpected character byte 0xc3"
+  -- ${HFVOX} check non_ascii.hf)
+bad_case(ANonAsciiLetterInANameIsNamedByItsValue --exit 1 --make latin1_name latin1_name.hf
+  --message "latin1_name.hf:2:4: error: unexpected character byte 0xe9"
+  -- ${HFVOX} check latin1_name.hf)
+bad_case(ANulByteIsNamed --exit 1 --make nul_byte nul_byte.hf
+  --message "nul_byte.hf:2:16: error: unexpected character byte 0x00"
+  -- ${HFVOX} check nul_byte.hf)
+bad_case(AnEmptyFileIsRefused --exit 1 --make empty empty.hf
+  --message "empty.hf:1:1: error: expected an object definition" --message "the file is empty"
+  -- ${HFVOX} check empty.hf)
+bad_case(AHundredMegabyteFileIsRefusedQuicklyInLittleMemory --exit 1 --make hundred_mb big.hf
+  --memory-mb 600 --timeout 30
+  --message "big.hf:1:1: error: the file is 100000045 bytes, more than the 32 MiB a model may have"
+  -- ${HFVOX} check big.hf)
+bad_case(AHundredThousandNestedParenthesesAreRefused --exit 1 --make deep_parentheses deep.hf --timeout 30
+  --message "deep.hf:2:514: error: expression or statement nested too deeply (more than 500 levels)"
+  -- ${HFVOX} check deep.hf)
+bad_case(AHundredThousandNestedIfsAreRefused --exit 1 --make deep_ifs deep.hf --timeout 30
+  --message "deep.hf:501:5: error: expression or statement nested too deeply (more than 500 levels)"
+  -- ${HFVOX} check deep.hf)
+bad_case(AMissingModelFileIsNamed --exit 1
+  --message "no_such_model.hf: cannot open the file"
+  -- ${HFVOX} check no_such_model.hf)
+
+# ---- endless loops: --max-steps ends each point with a step-limit error, never a hang ----
+bad_case(AnEndlessLoopStopsAtMaxStepsInEval --exit 3 --stdin ${IN}/origin.txt
+  --message "error: step-limit" --message "1 point(s) with step-limit, first at input line 1"
+  -- ${HFVOX} eval ${IN}/endless_loop.hf --max-steps 1000)
+bad_case(AnEndlessLoopStopsAtMaxStepsInVoxelize --exit 0 --writes out.df3 --writes out.inc
+  --message "run-time errors: 512 step-limit (first at -1, -1, -1)"
+  -- ${HFVOX} voxelize ${IN}/endless_loop.hf -o out.df3 --res 8 --bbox -1,-1,-1,1,1,1 --field f --max-steps 1000)
+
+# ---- DF3 files: hfvox info exits 1 naming the file and the problem ----
+bad_case(AStockDf3ShorterThanItsHeaderIsRefused --exit 1 --make stock_too_short v.df3
+  --message "v.df3: too short for a DF3 file: 3 bytes, a stock DF3 header alone needs 6"
+  -- ${HFVOX} info v.df3)
+bad_case(AStockDf3WithOnlyAHeaderIsRefused --exit 1 --make stock_header_only v.df3
+  --message "v.df3: stock DF3 of 8 x 8 x 8 needs 512, 1024 or 2048 bytes of samples" --message "but has 0"
+  -- ${HFVOX} info v.df3)
+bad_case(ATruncatedStockDf3IsRefused --exit 1 --make stock_truncated v.df3
+  --message "v.df3: stock DF3 of 8 x 8 x 8 needs 512, 1024 or 2048 bytes of samples (8, 16 or 32-bit) but has 294 (truncated?)"
+  -- ${HFVOX} info v.df3)
+bad_case(AStockDf3WhoseHeaderLiesAboutItsSizeIsRefused --exit 1 --make stock_lying_size v.df3
+  --message "v.df3: stock DF3 of 9 x 8 x 8 needs 576, 1152 or 2304 bytes of samples"
+  -- ${HFVOX} info v.df3)
+bad_case(AStockDf3WithASizeOfZeroIsRefused --exit 1 --make stock_zero_size v.df3
+  --message "v.df3: stock DF3 header gives a size of 0 (8 x 0 x 8)"
+  -- ${HFVOX} info v.df3)
+bad_case(AStockDf3Claiming65535CubedIsRefusedBeforeAllocating --exit 1 --make stock_65535_cubed v.df3 --memory-mb 300
+  --message "v.df3: volume of 65535 x 65535 x 65535 = 281462092005375 samples exceeds the limit of 2147483648 samples"
+  -- ${HFVOX} info v.df3)
+bad_case(AnExtendedDf3Claiming65535CubedIsRefusedBeforeAllocating --exit 1 --make ext_65535_cubed v.df3 --memory-mb 300
+  --message "v.df3: volume of 65535 x 65535 x 65535 = 281462092005375 samples exceeds the limit of 2147483648 samples"
+  -- ${HFVOX} info v.df3)
+bad_case(ATruncatedExtendedDf3IsRefused --exit 1 --make ext_truncated v.df3
+  --message "v.df3: too few samples: 8 x 8 x 8 Float samples need 2048 bytes of data, the file has 102"
+  -- ${HFVOX} info v.df3)
+bad_case(AnExtendedDf3WithOnlyAHeaderIsRefused --exit 1 --make ext_header_only v.df3
+  --message "v.df3: too few samples: 8 x 8 x 8 Float samples need 2048 bytes of data, the file has 0"
+  -- ${HFVOX} info v.df3)
+bad_case(AnExtendedDf3WhoseHeaderLiesAboutItsSizeIsRefused --exit 1 --make ext_lying_size v.df3
+  --message "v.df3: too few samples: 9 x 8 x 8 Float samples need 2304 bytes of data, the file has 2048"
+  -- ${HFVOX} info v.df3)
+bad_case(AnExtendedDf3WithBytesAfterItsSamplesIsRefused --exit 1 --make ext_extra_bytes v.df3
+  --message "v.df3: too many samples: 4 x 4 x 4 Float samples need 256 bytes of data, the file has 260"
+  -- ${HFVOX} info v.df3)
+bad_case(AnExtendedDf3OfAnUnknownTypeIsRefused --exit 1 --make ext_unknown_type v.df3
+  --message "v.df3: line 1: unknown value 'Double' of [Type] (expected Float, Int or Char)"
+  -- ${HFVOX} info v.df3)
+bad_case(AnExtendedDf3WithoutADataLineIsRefused --exit 1 --make ext_no_data_line v.df3
+  --message "v.df3: line 6: expected a [Key], found '0.5'"
+  -- ${HFVOX} info v.df3)
+bad_case(AnExtendedDf3WithANegativeSizeIsRefused --exit 1 --make ext_negative_size v.df3
+  --message "v.df3: line 3: unknown value '-4' of [X_size] (expected an integer 1..65535)"
+  -- ${HFVOX} info v.df3)
+bad_case(TextDataWithAWordIsRefusedNamingTheSample --exit 1 --make text_garbage v.df3
+  --message "v.df3: sample 6 at x=1 y=1 z=0 is not a number: 'x.3125'"
+  -- ${HFVOX} info v.df3)
+bad_case(TextDataWithTooFewSamplesIsRefused --exit 1 --make text_too_few v.df3
+  --message "v.df3: too few samples: the text data holds 60 of the 4 x 4 x 4 = 64 numbers of the header"
+  -- ${HFVOX} info v.df3)
+bad_case(TextDataWithANaNIsRefused --exit 1 --make text_nan v.df3
+  --message "v.df3: Float sample at x=1 y=0 z=0 is NaN"
+  -- ${HFVOX} info v.df3)
+bad_case(TextDataWithBinaryBytesIsRefused --exit 1 --make text_binary_junk v.df3
+  --message "v.df3: sample 1 at x=0 y=0 z=0 is not a number: '\\x00\\xff\\x01\\x80'"
+  -- ${HFVOX} info v.df3)
+bad_case(AnEmptyDf3IsRefused --exit 1 --make empty v.df3
+  --message "v.df3: too short for a DF3 file: 0 bytes"
+  -- ${HFVOX} info v.df3)
+
+# ---- slice images: hfvox stack exits 1 naming the image, and writes no volume ----
+bad_case(AStackOfATextFileNamedPngIsRefused --exit 1 --make png_garbage s0000.png
+  --message "s0000.png: cannot read the image"
+  -- ${HFVOX} stack s0000.png -o out.df3)
+bad_case(AStackOfATruncatedPngIsRefused --exit 1 --make png_truncated s0000.png
+  --message "s0000.png: cannot read the image: Read error: hit end of file"
+  -- ${HFVOX} stack s0000.png -o out.df3)
+
+if(NOT BAD_SANITIZED)  # needs ulimit -v to make the 4 GiB allocation fail
+  bad_case(AStackOfAPngClaiming65535SquaredIsRefusedInLittleMemory --exit 1 --make png_65535_squared s0000.png
+    --memory-mb 1000
+    --message "s0000.png: 1 slices of 65535x65535 need about 4095 MiB, more than"
+    -- ${HFVOX} stack s0000.png -o out.df3)
+endif()
+bad_case(AStackAboveMaxMemoryIsRefusedBeforeAllocating --exit 1 --make png_65535_squared s0000.png
+  --memory-mb 1000
+  --message "s0000.png: 1 slices of 65535x65535 need about 4095 MiB, more than the limit of 100 MiB (--max-memory)"
+  -- ${HFVOX} stack s0000.png -o out.df3 --max-memory 100M)
+
+# ---- voxelize: refused before any work, nothing written ----
+bad_case(AVolumeOf65535CubedIsRefusedBeforeAllocating --exit 2 --memory-mb 600
+  --message "65535x65535x65535 df3-8 volume needs about" --message "more than the limit of 1024 MiB"
+  -- ${HFVOX} voxelize ${PROJECT_SOURCE_DIR}/models/steam.hf -o out.df3 --res 65535 --bbox -8,-8,-8,8,8,8 --max-memory 1G)
+bad_case(AModelWithAnErrorWritesNoVolume --exit 2
+  --message "unknown_function.hf:3:14: error: unknown function 'hfnosuchthing'"
+  -- ${HFVOX} voxelize ${IN}/unknown_function.hf -o out.df3 --res 8 --bbox -1,-1,-1,1,1,1)
+
+# ---- scenes: the patched POV-Ray stops with a parse error that names the problem ----
+if(HFNPR_BUILD_POVRAY)
+  set(HFNPR_TEST_POVRAY ${HFNPR_POVRAY_BIN} CACHE FILEPATH "The patched POV-Ray the bad scene cases run")
+else()
+  set(HFNPR_TEST_POVRAY "" CACHE FILEPATH "The patched POV-Ray the bad scene cases run (empty: none)")
+endif()
+if(HFNPR_TEST_POVRAY)
+  set(SC ${BAD_DIR}/scenes)
+  # bad_scene(NAME SCENE [run_case.sh options]): renders SCENE (16x16, no display, no -GA so
+  # that parse errors show) in the scratch folder, where vol.df3 is a good 8^3 float volume.
+  function(bad_scene name scene)
+    bad_case(Scene${name} --exit nonzero --make good_float vol.df3 --copy ${SC}/${scene} ${ARGN}
+      -- ${HFNPR_TEST_POVRAY} +I${scene} +Oout.png +W16 +H16 -D -P +FN)
+  endfunction()
+  bad_scene(WithUnsortedThresholds unsorted_thresholds.pov
+    --message "unsorted_thresholds.pov' line" --message "npr_threshold entry 2: threshold 0.2 is not greater than the previous entry's")
+  bad_scene(WithAStrokeWidthOfZero zero_width.pov
+    --message "zero_width.pov' line" --message "npr_strokes entry 1: width 0 must be greater than 0")
+  bad_scene(WithANegativeStrokeWidth negative_width.pov
+    --message "negative_width.pov' line" --message "npr_strokes entry 1: width -2 must be greater than 0")
+  bad_scene(WithNprStrokesWithoutEntries strokes_without_entries.pov
+    --message "strokes_without_entries.pov' line" --message "npr_strokes needs at least one [threshold colour] entry")
+  bad_scene(WithNprThresholdWithoutEntries threshold_without_entries.pov
+    --message "threshold_without_entries.pov' line" --message "Parse Error: npr_threshold needs at")
+  bad_scene(WithADamagedExtendedDf3 damaged_df3.pov --make ext_truncated damaged.df3
+    --message "Parse Error: damaged.df3: too few samples: 8 x 8 x 8 Float samples need 2048 bytes of data, the file has 102")
+  bad_scene(WithGarbageInATextDf3 garbage_df3.pov --make text_garbage garbage.df3
+    --message "Parse Error: garbage.df3: sample 6 at x=1 y=1 z=0 is not a number: 'x.3125'")
+  bad_scene(WithADensityFileAboveThePatchsLimit huge_df3.pov --make ext_above_povray_limit huge.df3 --memory-mb 2000
+    --message "Parse Error: huge.df3: volume of 1024 x 1024 x 257 = 269484032 samples exceeds the limit of 268435456 samples")
+  # A stock DF3 goes to stock POV-Ray's reader (kept bit for bit), which checks the claimed size
+  # against the file's length before allocating; its message is stock's.
+  bad_scene(WithAStockDf3Claiming65535Cubed stock_huge_df3.pov --make stock_65535_cubed huge8.df3 --memory-mb 2000
+    --message "stock_huge_df3.pov' line" --message "Possible Parse Error: Invalid density file size")
+endif()

@@ -1,0 +1,8 @@
+// tests/bad: an extended DF3 header claiming 2^28 + 2^20 samples, above the patch's limit of 2^28.
+#version 3.7;
+camera { location <0, 0, -3> look_at 0 }
+box { 0, 1 pigment { rgbt 1 } hollow
+  interior { media {
+    npr_threshold { [0.2 rgb 1] }
+    density { density_file df3 "huge.df3" interpolate 1 } } }
+  translate -0.5 }
