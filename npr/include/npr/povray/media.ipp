@@ -43,9 +43,9 @@ class NprMediaBinding
 			   Npr_OnlyTransforms(density->Warps))
 			{
 				std::shared_ptr<const npr::Volume> volume = Npr_VolumeOf(density->Vals.Density_File->Data);
-				const bool identityWave = density->Frequency == 0.0 ||
-				                          (density->Frequency == 1.0 && density->Phase == 0.0 && Npr_MaxSample(*volume) <= 1.0);
-				if(volume && identityWave)
+				const bool identityWave = volume && (density->Frequency == 0.0 ||
+				                          (density->Frequency == 1.0 && density->Phase == 0.0 && Npr_MaxSample(*volume) <= 1.0));
+				if(identityWave)
 				{
 					finder.reset(new npr::VolumeCrossingFinder(volume,
 					             npr::interpolationFromPovray(density->Vals.Density_File->Interpolation)));
