@@ -19,7 +19,9 @@ if [ $# -eq 0 ] && [ "${HFNPR_SKIP_SANITIZERS:-0}" != 1 ]; then
   cmake -S . -B build-sanitize -DHFNPR_SANITIZE=ON -DHFNPR_BUILD_POVRAY=OFF -DHFNPR_BUILD_BENCH=OFF \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null || exit 1
   cmake --build build-sanitize -j"$jobs" || exit 1
+  # full stacks on allocation, so that tests/lsan.supp can name the third-party library
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+    LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:fast_unwind_on_malloc=0" \
     ctest --test-dir build-sanitize --output-on-failure -j"$jobs" --timeout 600 -LE "bench|fuzz" || status=1
 fi
 exit $status
