@@ -23,6 +23,16 @@ inline const double* array(const ArrayRef* args, int i) { return args[i].data; }
 inline double* array_inout(const ArrayRef* args, int i) { return args[i].data; }
 inline int size(const ArrayRef* args, int i) { return args[i].size; }
 
+// x - center for a call (x, center, ...) whose first two arguments are 3-D points.
+struct Rel {
+  double x, y, z;
+};
+inline Rel rel(const ArrayRef* args) {
+  const double* x = array(args, 0);
+  const double* c = array(args, 1);
+  return {x[0] - c[0], x[1] - c[1], x[2] - c[2]};
+}
+
 // R-functions with alpha = 0, in a form that cannot overflow: sqrt(a^2 + b^2) is std::hypot.
 // Where a + b and the root have opposite signs the sum cancels (1 & -1e-17 would be 0): where
 // that form has lost more than half its digits, the equal value 2ab / (a + b -/+ root) keeps

@@ -14,15 +14,6 @@ using namespace detail;
 
 namespace {
 
-struct Rel {
-  double x, y, z;
-};
-inline Rel rel(const ArrayRef* args) {
-  const double* x = array(args, 0);
-  const double* c = array(args, 1);
-  return {x[0] - c[0], x[1] - c[1], x[2] - c[2]};
-}
-
 // Distance to the cone of half-angle atan(R) about an axis, from the axial coordinate and the
 // distance rho to the axis, negated (positive inside).
 inline double cone_distance(double along, double rho, double R) {

@@ -13,16 +13,6 @@ using namespace detail;
 
 namespace {
 
-// x - center, both 3-D.
-struct Rel {
-  double x, y, z;
-};
-inline Rel rel(const ArrayRef* args) {
-  const double* x = array(args, 0);
-  const double* c = array(args, 1);
-  return {x[0] - c[0], x[1] - c[1], x[2] - c[2]};
-}
-
 inline bool tiny(double v) { return !(std::fabs(v) >= kEps); }
 
 double rejected(CallContext& ctx, const char* what) {
