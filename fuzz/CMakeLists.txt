@@ -61,6 +61,8 @@ add_custom_command(OUTPUT ${FUZZ_SEEDS}/.done
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/make_seeds.sh hfvox make_volume
   COMMENT "Fuzz seed corpora")
 add_custom_target(fuzz_seeds ALL DEPENDS ${FUZZ_SEEDS}/.done)
+# Everything `ctest -L fuzz` needs, without the rest of the folder's tests (./test.sh builds this).
+add_custom_target(fuzz_targets DEPENDS ${FUZZ_TARGETS} fuzz_seeds)
 
 if(HFNPR_BUILD_TESTS)
   enable_testing()  # this folder is added before the top level enables testing

@@ -104,7 +104,7 @@ int run_slice(const std::vector<std::string>& args) {
   job.threads = threads;
   ProgressBar bar("hfvox slice " + prefix, sopt.quiet);
   job.progress = [&](double x) { bar.update(x); };
-  const volume::VoxelizeStats st = volume::voxelize(model, job, vol);
+  const volume::VoxelizeStats st = voxelize_model(sm, model, job, vol);
   bar.finish();
   volume::write_slice_images(vol, names);
   const std::string what = names.front() + " .. " + names.back();

@@ -133,7 +133,7 @@ int run_voxelize(const std::vector<std::string>& args) {
     job.threads = threads;
     ProgressBar bar("hfvox voxelize " + volume::base_name(outputs[f]), sopt.quiet);
     job.progress = [&](double x) { bar.update(x); };
-    const volume::VoxelizeStats st = volume::voxelize(model, job, vol);
+    const volume::VoxelizeStats st = voxelize_model(sm, model, job, vol);
     bar.finish();
     if (format == volume::VolumeFormat::Vdb)
       volume::write_vdb_file(outputs[f], vol, grid, "hfvox " + cmd);

@@ -56,7 +56,7 @@ const char* const kModelOptionsHelp =
     "  --object NAME     the object to use (default: my_model, else the file's only object)\n"
     "  --param A1,A2,... the parameters a[1], a[2], ... (missing ones are 0)\n"
     "  --seed N          seed of the noise tables (default 1)\n"
-    "  --max-steps N     loop iterations allowed per point (default 100000000)\n"
+    "  --max-steps N     loop iterations allowed per point (default 100000)\n"
     "  --no-optimize     no constant folding, common-subexpression or dead-code elimination\n";
 
 bool model_option(const std::string& opt, ArgReader& r, CompileOptions& o) {

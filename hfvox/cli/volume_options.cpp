@@ -155,6 +155,20 @@ SamplingModel load_sampling_model(const std::string& path, const CompileOptions&
   return m;
 }
 
+volume::VoxelizeStats voxelize_model(const SamplingModel& m, const Model& model, const volume::VoxelizeJob& job,
+                                     npr::Volume& out) {
+  try {
+    return volume::voxelize(model, job, out);
+  } catch (const volume::StepLimitError& e) {
+    std::string what = e.what();
+    const std::string limit = "the step limit";
+    const auto at = what.find(limit);
+    if (at != std::string::npos)
+      what.insert(at + limit.size(), " (" + std::to_string(m.options.max_steps) + " iterations per point)");
+    throw std::runtime_error(m.path + ": " + what);
+  }
+}
+
 Model compile_at_time(const SamplingModel& m, const SamplingOptions& s, double t) {
   CompileOptions o = m.options;
   if (s.time_param) {

@@ -56,6 +56,11 @@ SamplingModel load_sampling_model(const std::string& path, const CompileOptions&
 // voxelizer; a[K] for --time-param K is set here).
 Model compile_at_time(const SamplingModel& m, const SamplingOptions& s, double t);
 
+// volume::voxelize, with a step-limit stop reported as "MODEL.hf: object ...: a loop ran past
+// the step limit (N iterations per point) at (x, y, z); ..." (exit 1, nothing written).
+volume::VoxelizeStats voxelize_model(const SamplingModel& m, const Model& model, const volume::VoxelizeJob& job,
+                                     npr::Volume& out);
+
 // Output checks made before any work: the folder exists and is writable, and the path is not
 // one of the inputs. Throw UsageError.
 void check_output_path(const std::string& out, const std::vector<std::string>& inputs);

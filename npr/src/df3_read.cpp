@@ -384,6 +384,23 @@ Df3Header readDf3Header(const void* data, std::size_t size, std::uint64_t fileSi
   return readStockHeader(bytes(data), size, fileSize, name, options);
 }
 
+std::string stockDf3Problem(const void* data, std::size_t size, std::uint64_t fileSize,
+                            const std::string& name, const Df3ReadOptions& options) noexcept {
+  if (size > fileSize) size = std::size_t(fileSize);
+  try {
+    // Stock reads sizes of 0 with no samples as an empty 32-bit volume (density 0 everywhere).
+    const unsigned char* p = bytes(data);
+    if (fileSize == 6 && size == 6 && (readBE16(p) == 0 || readBE16(p + 2) == 0 || readBE16(p + 4) == 0))
+      return {};
+    readStockHeader(p, size, fileSize, name, options);
+    return {};
+  } catch (const Df3Error& e) {
+    return e.what();
+  } catch (...) {
+    return name + ": unexpected error reading the header";
+  }
+}
+
 Volume readDf3(const void* data, std::size_t size, const std::string& name,
                const Df3ReadOptions& options) {
   const Df3Header h = readDf3Header(data, size, size, name, options);

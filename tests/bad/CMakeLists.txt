@@ -94,9 +94,17 @@ bad_case(AMissingModelFileIsNamed --exit 1
 bad_case(AnEndlessLoopStopsAtMaxStepsInEval --exit 3 --stdin ${IN}/origin.txt
   --message "error: step-limit" --message "1 point(s) with step-limit, first at input line 1"
   -- ${HFVOX} eval ${IN}/endless_loop.hf --max-steps 1000)
-bad_case(AnEndlessLoopStopsAtMaxStepsInVoxelize --exit 0 --writes out.df3 --writes out.inc
-  --message "run-time errors: 512 step-limit (first at -1, -1, -1)"
+# voxelize and slice stop at the first such point: every other voxel would spend the limit too.
+bad_case(AnEndlessLoopStopsVoxelizeAtTheFirstPointAndWritesNothing --exit 1
+  --message "endless_loop.hf: object 'my_model': a loop ran past the step limit (1000 iterations per point) at (-1, -1, -1)"
+  --message "nothing was written"
   -- ${HFVOX} voxelize ${IN}/endless_loop.hf -o out.df3 --res 8 --bbox -1,-1,-1,1,1,1 --field f --max-steps 1000)
+bad_case(AnEndlessLoopStopsALargeVoxelizeWithinSecondsAtTheDefaultLimit --exit 1 --timeout 30
+  --message "a loop ran past the step limit (100000 iterations per point)"
+  -- ${HFVOX} voxelize ${IN}/endless_loop.hf -o out.df3 --res 200 --bbox -1,-1,-1,1,1,1 --field f)
+bad_case(AnEndlessLoopStopsSliceAndWritesNoImage --exit 1
+  --message "a loop ran past the step limit (1000 iterations per point)"
+  -- ${HFVOX} slice ${IN}/endless_loop.hf -nslice 8 -bmp sl -w 8 -b -1,-1,-1,1,1,1 --field f --max-steps 1000)
 
 # ---- DF3 files: hfvox info exits 1 naming the file and the problem ----
 bad_case(AStockDf3ShorterThanItsHeaderIsRefused --exit 1 --make stock_too_short v.df3
@@ -214,8 +222,11 @@ if(HFNPR_TEST_POVRAY)
     --message "Parse Error: garbage.df3: sample 6 at x=1 y=1 z=0 is not a number: 'x.3125'")
   bad_scene(WithADensityFileAboveThePatchsLimit huge_df3.pov --make ext_above_povray_limit huge.df3 --memory-mb 2000
     --message "Parse Error: huge.df3: volume of 1024 x 1024 x 257 = 269484032 samples exceeds the limit of 268435456 samples")
-  # A stock DF3 goes to stock POV-Ray's reader (kept bit for bit), which checks the claimed size
-  # against the file's length before allocating; its message is stock's.
+  # A stock DF3 that stock POV-Ray's reader would refuse ("Invalid density file size", naming
+  # neither file nor sizes) or that is above the limit is refused by the patch's header check.
   bad_scene(WithAStockDf3Claiming65535Cubed stock_huge_df3.pov --make stock_65535_cubed huge8.df3 --memory-mb 2000
-    --message "stock_huge_df3.pov' line" --message "Possible Parse Error: Invalid density file size")
+    --message "stock_huge_df3.pov' line"
+    --message "Parse Error: huge8.df3: volume of 65535 x 65535 x 65535 = 281462092005375 samples exceeds the limit of 268435456 samples")
+  bad_scene(WithATruncatedStockDf3 stock_truncated_df3.pov --make stock_truncated cut8.df3
+    --message "Parse Error: cut8.df3: stock DF3 of 8 x 8 x 8 needs 512, 1024 or 2048 bytes of samples (8, 16 or 32-bit) but has 294 (truncated?)")
 endif()

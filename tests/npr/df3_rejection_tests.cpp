@@ -2,6 +2,7 @@
 // that names the file and the problem; nothing is allocated for sizes the data cannot back.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -257,3 +258,37 @@ TEST(Df3Rejection, RandomlyDamagedFilesAreEitherReadOrRefusedWithAMessageNamingT
 }
 
 }  // namespace
+
+// stockDf3Problem: what the patched POV-Ray checks before stock's reader takes a stock file.
+std::string stockProblem(const std::string& bytes, std::uint64_t maxSamples = std::uint64_t(1) << 28) {
+  Df3ReadOptions options;
+  options.maxSamples = maxSamples;
+  const std::size_t head = std::min<std::size_t>(bytes.size(), 6);
+  return stockDf3Problem(bytes.data(), head, bytes.size(), kName, options);
+}
+
+TEST(StockDf3Problem, EveryFileStockReadsPassesUnchecked) {
+  const std::string h("\0\2\0\3\0\4", 6);  // 24 samples
+  EXPECT_EQ(stockProblem(h + std::string(24, 'a')), "");
+  EXPECT_EQ(stockProblem(h + std::string(48, 'a')), "");
+  EXPECT_EQ(stockProblem(h + std::string(96, 'a')), "");
+  // Stock reads a size of 0 with no samples as an empty volume; it stays readable.
+  EXPECT_EQ(stockProblem(std::string("\0\0\0\2\0\2", 6)), "");
+}
+
+TEST(StockDf3Problem, FilesStockRefusesAreNamedWithTheirSizes) {
+  const std::string h("\0\2\0\3\0\4", 6);
+  EXPECT_EQ(stockProblem(h + std::string(25, 'a')),
+            std::string(kName) + ": stock DF3 of 2 x 3 x 4 needs 24, 48 or 96 bytes of samples (8, 16 or 32-bit) but has 25");
+  EXPECT_NE(stockProblem(h + std::string(7, 'a')).find("but has 7 (truncated?)"), std::string::npos);
+  EXPECT_EQ(stockProblem(std::string("\0\2", 2)), std::string(kName) + ": too short for a DF3 file: 2 bytes, a stock DF3 header alone needs 6");
+  EXPECT_NE(stockProblem(std::string("\0\0\0\2\0\2", 6) + "x").find("gives a size of 0"), std::string::npos);
+}
+
+TEST(StockDf3Problem, AStockFileAboveTheLimitIsRefusedEvenWhenItsLengthFits) {
+  const std::string h("\0\2\0\3\0\4", 6);
+  EXPECT_NE(stockProblem(h + std::string(24, 'a'), 23).find("= 24 samples exceeds the limit of 23 samples"),
+            std::string::npos);
+  EXPECT_NE(stockProblem(std::string("\xff\xff\xff\xff\xff\xff", 6) + "tiny").find("exceeds the limit of 268435456"),
+            std::string::npos);
+}

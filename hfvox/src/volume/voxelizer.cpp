@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdio>
 #include <exception>
 #include <limits>
 #include <mutex>
@@ -33,7 +34,21 @@ struct PartialStats {
   std::array<std::uint64_t, kErrorKindCount> first_index{};  // valid where errors[k] > 0
 };
 
+std::string point_text(const std::array<double, 4>& p, bool has_time) {
+  char buf[128];
+  if (has_time)
+    std::snprintf(buf, sizeof buf, "(%.9g, %.9g, %.9g) at time %.9g", p[0], p[1], p[2], p[3]);
+  else
+    std::snprintf(buf, sizeof buf, "(%.9g, %.9g, %.9g)", p[0], p[1], p[2]);
+  return buf;
+}
+
 }  // namespace
+
+StepLimitError::StepLimitError(const std::string& object, const std::array<double, 4>& p, bool has_time)
+    : std::runtime_error("object '" + object + "': a loop ran past the step limit at " + point_text(p, has_time) +
+                         "; sampling stopped and nothing was written (raise --max-steps if the model needs more)"),
+      point(p) {}
 
 VoxelizeStats voxelize(const Model& model, const VoxelizeJob& job, npr::Volume& out) {
   const SampleGrid& g = job.grid;
@@ -86,6 +101,10 @@ VoxelizeStats voxelize(const Model& model, const VoxelizeJob& job, npr::Volume& 
         std::fill_n(cz, n, zs[k]);
         if (dim == 4) std::fill_n(cz + n, n, job.time);
         ev->evaluate(coords.data(), n, values.data(), errs.data());
+        constexpr std::uint32_t kStepLimitBit = 1u << static_cast<int>(ErrorKind::StepLimit);
+        for (int p = 0; p < n; ++p)
+          if (errs[p] & kStepLimitBit)
+            throw StepLimitError(model.info().name, {xs[p % nx], ys[j0 + p / nx], zs[k], job.time}, dim == 4);
 
         const double* v = values.data() + size_t(value_row) * n;
         const double* f = values.data();

@@ -9,6 +9,8 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
+#include <string>
 
 #include "hfvox/error_kind.h"
 #include "hfvox/hfvox.h"
@@ -42,9 +44,19 @@ struct VoxelizeStats {
   bool any_error() const;
 };
 
+// A point whose loop ran past the model's step limit (CompileOptions::max_steps). Sampling stops
+// there: a model that does not terminate at one voxel would spend the whole limit at each of
+// millions of others, and the volume would be meaningless anyway.
+class StepLimitError : public std::runtime_error {
+ public:
+  StepLimitError(const std::string& object, const std::array<double, 4>& point, bool has_time);
+  std::array<double, 4> point;  // model-space (x, y, z, time)
+};
+
 // Fills `out` (which must have the grid's resolution; any sample type) and returns the
 // statistics. Throws std::invalid_argument when the model's x dimension is not 3 or 4 or the
-// volume's size differs from the grid.
+// volume's size differs from the grid, and StepLimitError at the first point (in whichever
+// thread meets one first) whose loop ran past the step limit.
 VoxelizeStats voxelize(const Model& model, const VoxelizeJob& job, npr::Volume& out);
 
 }  // namespace hfvox::volume

@@ -53,6 +53,13 @@ bool looksLikeExtendedDf3(const void* data, std::size_t size);
 Df3Header readDf3Header(const void* data, std::size_t size, std::uint64_t fileSize,
                         const std::string& name, const Df3ReadOptions& options = {});
 
+// For a file that is not an extended DF3, as the patched POV-Ray asks before stock's reader
+// runs: "" when stock POV-Ray reads the file (its claimed size fits its length; stock also
+// takes a header with a size of 0 and no samples) and it is within options.maxSamples, else
+// the problem, "NAME: ...". Stock's own refusal names neither the file nor the sizes.
+std::string stockDf3Problem(const void* data, std::size_t size, std::uint64_t fileSize,
+                            const std::string& name, const Df3ReadOptions& options = {}) noexcept;
+
 // Reads a whole DF3 (either kind) from memory. Throws Df3Error.
 Volume readDf3(const void* data, std::size_t size, const std::string& name,
                const Df3ReadOptions& options = {});

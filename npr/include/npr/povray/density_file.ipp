@@ -3,8 +3,9 @@
 //
 // Compiled inside POV-Ray's source/backend/pattern/pattern.cpp, which includes this file
 // (patch 0002-extended-df3.patch); it is the only place where npr's volume code meets
-// POV-Ray's DENSITY_FILE types. Stock DF3 files never reach it: they keep stock's reader and
-// stock's lookup, bit for bit.
+// POV-Ray's DENSITY_FILE types. Stock DF3 files only have their header checked here (so that a
+// refusal names the file and the 2^28 limit holds for them too); a stock file that passes keeps
+// stock's reader and stock's lookup, bit for bit.
 //
 // An extended file's samples live in an npr::Volume owned by DENSITY_FILE_DATA::Npr_Volume
 // (Type stays 0, so no stock array is allocated); it is looked up voxel-centred in every
@@ -112,7 +113,23 @@ bool Npr_Read_Density_File(IStream *file, DENSITY_FILE *df, std::string& error)
 	file->clearstate();
 	file->seekg(0);
 	if(!npr::looksLikeExtendedDf3(head, got))
-		return false;   // a stock DF3: stock's reader handles it
+	{
+		// A stock DF3: stock's reader reads it, unless it would refuse it (then this message
+		// names the file and the sizes) or it is above the limit.
+		file->seekg(0, IOBase::seek_end);
+		const POV_LONG length = file->tellg();
+		file->clearstate();
+		file->seekg(0);
+		npr::Df3ReadOptions options;
+		options.maxSamples = kNprMaxDensityFileSamples;
+		const std::string name(df->Data->Name);
+		error = length < 0 ? name + ": cannot determine the file's length"
+		                   : npr::stockDf3Problem(head, got, std::uint64_t(length), name, options);
+		if(error.empty())
+			return false;
+		delete file;
+		return true;
+	}
 
 	npr::Volume volume;
 	error = Npr_Read_Volume(file, std::string(df->Data->Name), volume);
