@@ -14,6 +14,13 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   # g++ compiles this one file for AVX2 through its "#pragma GCC target"; clang has no such
   # pragma and passes __m256d arguments in registers only when the file is built for AVX2.
   set_source_files_properties(src/lib/cauchy_segments_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  set_source_files_properties(src/lib/cauchy_points_avx512.cpp PROPERTIES COMPILE_OPTIONS
+    "-mavx512f;-mavx512dq;-mavx512vl;-mavx2;-mfma")
+  set_source_files_properties(src/lib/noise_avx512.cpp PROPERTIES COMPILE_OPTIONS
+    "-mavx512f;-mavx512dq;-mavx512vl;-mavx2;-mfma;-ffp-contract=off")
+else()
+  # The AVX-512 noise repeats the scalar code's arithmetic step by step: no fused multiply-adds.
+  set_source_files_properties(src/lib/noise_avx512.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 endif()
 target_include_directories(hfvox_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

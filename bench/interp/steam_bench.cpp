@@ -4,10 +4,12 @@
 //   bench_interp                         # 200^3 grid, prints ns per voxel and the ratios
 //   HFVOX_BENCH_GRID=100 bench_interp    # another grid size
 //
-// Bars (issue 3): interpreter, one thread, at most 1.5x the hand-written function; two threads
-// at least 1.8x as fast as one.
+// Bars (issue 3): interpreter, one thread, at most 1.5x the hand-written function and at least
+// 10x as fast as the original HyperFun interpreter (810 ns per voxel, measured by the issue's
+// author on a 100^3 grid); two threads at least 1.8x as fast as one.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <cstdio>
@@ -72,35 +74,55 @@ double interpret_slices(int n, int z0, int z1) {
   return sum;
 }
 
-// The same model written by hand: the library's hfConvCurve and hfA_Turbulence, the
-// R-intersection, the thinning with height.
+// The same model written by hand, as a C++ programmer would write it with the library: the
+// points of a slice in batches, hfConvCurve and hfA_Turbulence through their batch entry points
+// (the skeleton passed once per batch), the R-intersection, the thinning with height.
 struct HandSteam {
+  static constexpr int kBatch = 256;
   const hfvox::lib::Function* conv = hfvox::lib::find_function("hfconvcurve");
   const hfvox::lib::Function* turb = hfvox::lib::find_function("hfa_turbulence");
   hfvox::lib::NoiseTables noise{hfvox::lib::NoiseTables::kDefaultSeed};
   double vertex[30] = {0, -6, 0, 0, -5, 0, 0, -4, 0, 0, -2, 0, 0, -0.0, 0,
                        0, 2,  0, 0, 4,  0, 0, 6,  0, 0, 8,  0, 0, 10,  0};
   double sval[9] = {1.5, 1.5, 1.5, 1.5, 1.5, 1.5, 1.5, 1.5, 1.5};
+  double t = 0.1, freq = 1.5;
+  double smoke[kBatch], dens[kBatch];
+  std::uint32_t errors[kBatch] = {};
 
-  double operator()(double x, double y, double z, hfvox::lib::CallContext& ctx) {
-    double p[3] = {x, y, z}, xt[3] = {x, y, z}, t = 0.1, freq = 1.5;
-    hfvox::lib::ArrayRef c[4] = {{xt, 3}, {vertex, 30}, {sval, 9}, {&t, 1}};
-    double smoke = conv->fn(c, 4, ctx);
-    hfvox::lib::ArrayRef a[2] = {{p, 3}, {&freq, 1}};
-    double noise = turb->fn(a, 2, ctx);
-    double s = smoke + noise - std::sqrt(smoke * smoke + noise * noise);
-    if (y > -6) s = s * (1 - (y + 6) * 0.05);
-    return s;
+  // s[1] at the n <= kBatch points (x[i], y[i], z[i]), into s.
+  void operator()(const double* x, const double* y, const double* z, int n, double* s) {
+    hfvox::lib::BatchContext ctx(&noise, errors);
+    const double* p[3] = {x, y, z};
+    hfvox::lib::BatchArg c[4] = {{nullptr, p, 3}, {vertex, nullptr, 30}, {sval, nullptr, 9}, {&t, nullptr, 1}};
+    conv->batch(c, 4, n, smoke, ctx);
+    hfvox::lib::BatchArg a[2] = {{nullptr, p, 3}, {&freq, nullptr, 1}};
+    turb->batch(a, 2, n, dens, ctx);
+    for (int i = 0; i < n; ++i) {
+      double v = smoke[i] + dens[i] - std::sqrt(smoke[i] * smoke[i] + dens[i] * dens[i]);
+      if (y[i] > -6) v = v * (1 - (y[i] + 6) * 0.05);
+      s[i] = v;
+    }
   }
 };
 
 double hand_slices(int n, int z0, int z1) {
   HandSteam steam;
-  hfvox::lib::CallContext ctx(&steam.noise);
+  const int plane = n * n;
+  std::vector<double> xs(plane), ys(plane), zs(plane), out(plane);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      xs[j * n + i] = coord(i, n);
+      ys[j * n + i] = coord(j, n);
+    }
   double sum = 0;
-  for (int k = z0; k < z1; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) sum += steam(coord(i, n), coord(j, n), coord(k, n), ctx);
+  for (int k = z0; k < z1; ++k) {
+    std::fill(zs.begin(), zs.end(), coord(k, n));
+    for (int b = 0; b < plane; b += HandSteam::kBatch) {
+      const int m = std::min(HandSteam::kBatch, plane - b);
+      steam(&xs[b], &ys[b], &zs[b], m, &out[b]);
+    }
+    for (double v : out) sum += v;
+  }
   return sum;
 }
 
@@ -171,13 +193,18 @@ int main(int argc, char** argv) {
   double h1 = get("BM_SteamHandWritten/1/iterations:1/real_time");
   double h2 = get("BM_SteamHandWritten/2/iterations:1/real_time");
   std::printf("\nsteam.hf, %d^3 grid:\n", grid());
-  if (i1 > 0) std::printf("  interpreter, 1 thread:   %8.1f ns per voxel\n", i1);
+  // CPU time beside the wall-clock time of one thread: on a machine that other processes load,
+  // the wall-clock time includes the time the thread waited for a core.
+  const double ci1 = rep.cpu["BM_SteamInterpreter/1/iterations:1/real_time"];
+  const double ch1 = rep.cpu["BM_SteamHandWritten/1/iterations:1/real_time"];
+  if (i1 > 0) std::printf("  interpreter, 1 thread:   %8.1f ns per voxel (CPU time %.1f ns)\n", i1, ci1);
   if (i2 > 0) std::printf("  interpreter, 2 threads:  %8.1f ns per voxel\n", i2);
-  if (h1 > 0) std::printf("  hand-written, 1 thread:  %8.1f ns per voxel\n", h1);
+  if (h1 > 0) std::printf("  hand-written, 1 thread:  %8.1f ns per voxel (CPU time %.1f ns)\n", h1, ch1);
   if (h2 > 0) std::printf("  hand-written, 2 threads: %8.1f ns per voxel (the machine's own 2-thread speed-up: %.3f)\n", h2, h1 / h2);
   if (i1 > 0 && h1 > 0) std::printf("  interpreter / hand-written (1 thread): %.3f  (bar: <= 1.5)\n", i1 / h1);
+  if (i1 > 0) std::printf("  original HyperFun (810 ns) / interpreter: %.1f  (bar: >= 10)\n", 810.0 / i1);
   if (i1 > 0 && i2 > 0) std::printf("  speed-up with 2 threads:               %.3f  (bar: >= 1.8)\n", i1 / i2);
-  const double c1 = rep.cpu["BM_SteamInterpreter/1/iterations:1/real_time"];
+  const double c1 = ci1;
   const double c2 = rep.cpu["BM_SteamInterpreter/2/iterations:1/real_time"];
   if (c1 > 0 && c2 > 0)
     std::printf("  CPU time per voxel, 2 threads / 1:     %.3f  (1.0: the threads add no work; the\n"

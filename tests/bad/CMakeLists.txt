@@ -32,19 +32,19 @@ bad_case(AnUnclosedParenthesisIsNamed --exit 1
   --message "unclosed_parenthesis.hf:3:20: error: expected ')' to close the parenthesis, found '"
   -- ${HFVOX} check ${IN}/unclosed_parenthesis.hf)
 bad_case(AnUnknownFunctionIsNamed --exit 1
-  --message "unknown_function.hf:3:14: error: unknown function 'hfnosuchthing'"
+  --message "unknown_function.hf:3:14: error: unknown function 'hfNoSuchThing'"
   -- ${HFVOX} check ${IN}/unknown_function.hf)
 bad_case(ABuiltinWithTooManyArgumentsIsNamed --exit 1
   --message "builtin_argument_count.hf:3:14: error: 'sqrt' takes 1 argument, found 2"
   -- ${HFVOX} check ${IN}/builtin_argument_count.hf)
 bad_case(ALibraryCallWithTooFewArgumentsIsNamed --exit 1
-  --message "library_argument_count.hf:5:14: error: 'hfsphere' takes 3 arguments, found 2"
+  --message "library_argument_count.hf:5:14: error: 'hfSphere' takes 3 arguments, found 2"
   -- ${HFVOX} check ${IN}/library_argument_count.hf)
 bad_case(ANumberWhereAnArrayIsNeededIsNamed --exit 1
-  --message "scalar_for_array.hf:3:26: error: the second argument of 'hfsphere' must be an array name"
+  --message "scalar_for_array.hf:3:26: error: the second argument of 'hfSphere' must be an array name"
   -- ${HFVOX} check ${IN}/scalar_for_array.hf)
 bad_case(AnArrayWhereANumberIsNeededIsNamed --exit 1
-  --message "array_for_scalar.hf:5:29: error: the third argument of 'hfsphere' is a number, but 'c' is an array"
+  --message "array_for_scalar.hf:5:29: error: the third argument of 'hfSphere' is a number, but 'c' is an array"
   -- ${HFVOX} check ${IN}/array_for_scalar.hf)
 bad_case(AnObjectCallingItselfIsRefused --exit 1
   --message "recursion.hf:3:14: error: object 'my_model' calls itself"
@@ -98,7 +98,7 @@ bad_case(AnEndlessLoopStopsAtMaxStepsInEval --exit 3 --stdin ${IN}/origin.txt
 bad_case(AnEndlessLoopStopsVoxelizeAtTheFirstPointAndWritesNothing --exit 1
   --message "endless_loop.hf: object 'my_model': a loop ran past the step limit (1000 iterations per point) at (-1, -1, -1)"
   --message "nothing was written"
-  -- ${HFVOX} voxelize ${IN}/endless_loop.hf -o out.df3 --res 8 --bbox -1,-1,-1,1,1,1 --field f --max-steps 1000)
+  -- ${HFVOX} voxelize ${IN}/endless_loop.hf -o out.df3 --res 8 --bbox -1,-1,-1,1,1,1 --field f --max-steps 1000 --threads 1)
 bad_case(AnEndlessLoopStopsALargeVoxelizeWithinSecondsAtTheDefaultLimit --exit 1 --timeout 30
   --message "a loop ran past the step limit (100000 iterations per point)"
   -- ${HFVOX} voxelize ${IN}/endless_loop.hf -o out.df3 --res 200 --bbox -1,-1,-1,1,1,1 --field f)
@@ -189,7 +189,7 @@ bad_case(AVolumeOf65535CubedIsRefusedBeforeAllocating --exit 2 --memory-mb 600
   --message "65535x65535x65535 df3-8 volume needs about" --message "more than the limit of 1024 MiB"
   -- ${HFVOX} voxelize ${PROJECT_SOURCE_DIR}/models/steam.hf -o out.df3 --res 65535 --bbox -8,-8,-8,8,8,8 --max-memory 1G)
 bad_case(AModelWithAnErrorWritesNoVolume --exit 2
-  --message "unknown_function.hf:3:14: error: unknown function 'hfnosuchthing'"
+  --message "unknown_function.hf:3:14: error: unknown function 'hfNoSuchThing'"
   -- ${HFVOX} voxelize ${IN}/unknown_function.hf -o out.df3 --res 8 --bbox -1,-1,-1,1,1,1)
 
 # ---- scenes: the patched POV-Ray stops with a parse error that names the problem ----

@@ -5,10 +5,11 @@ target_include_directories(hfvox_tests PRIVATE ${PROJECT_SOURCE_DIR}/hfvox/src $
 target_link_libraries(hfvox_tests PRIVATE hfvox_core GTest::gmock GTest::gtest_main)
 target_compile_definitions(hfvox_tests PRIVATE HFVOX_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 target_compile_options(hfvox_tests PRIVATE -Wall -Wextra)
-gtest_discover_tests(hfvox_tests TEST_PREFIX "hfvox." DISCOVERY_TIMEOUT 60)
+hfnpr_gtests(hfvox_tests "hfvox." unit)
 
 # The standard library's own tests (hfSphere, hfConvCurve, noise, ...).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lib/CMakeLists.txt)
   add_subdirectory(lib)
 endif()
 add_subdirectory(volume)
+add_subdirectory(original)

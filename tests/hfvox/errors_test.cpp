@@ -43,9 +43,10 @@ TEST(CompileErrors, AStrayCharacterIsNamed) {
   EXPECT_THAT(compile_error(std::string("my_model(x[3], a[1]) { my_model = 1;\x01 }")), HasSubstr("byte 0x01"));
 }
 
-TEST(CompileErrors, UnknownFunctionsAreNamedWithTheirPosition) {
+TEST(CompileErrors, UnknownFunctionsAreNamedWithTheirPositionAsWritten) {
   EXPECT_THAT(compile_error("my_model(x[3], a[1]) {\n my_model = hfNoSuch(x, 1); }"),
-              HasSubstr("bad.hf:2:13: error: unknown function 'hfnosuch'"));
+              HasSubstr("bad.hf:2:13: error: unknown function 'hfNoSuch'"));
+  EXPECT_THAT(compile_error("my_model(x[3], a[1]) { my_model = Zeta + 1; }"), HasSubstr("unknown variable 'Zeta'"));
 }
 
 TEST(CompileErrors, WrongArgumentCountsAreErrors) {

@@ -132,13 +132,13 @@ TEST(LibraryCalls, AnErrorTheLibraryRaisesIsCountedOnlyWhereTheCallRuns) {
 
 TEST(LibraryCalls, ArgumentsAreCheckedBeforeEvaluation) {
   REQUIRE_LIB("hfsphere");
-  EXPECT_THAT(compile_error("my_model(x[3], a[1]) { my_model = hfSphere(x, 1); }"), HasSubstr("'hfsphere' takes 3 arguments, found 2"));
+  EXPECT_THAT(compile_error("my_model(x[3], a[1]) { my_model = hfSphere(x, 1); }"), HasSubstr("'hfSphere' takes 3 arguments, found 2"));
   EXPECT_THAT(compile_error("my_model(x[3], a[1]) { my_model = hfSphere(x, x[1], 1); }"),
-              HasSubstr("second argument of 'hfsphere' must be an array name"));
+              HasSubstr("second argument of 'hfSphere' must be an array name"));
   EXPECT_THAT(compile_error("my_model(x[3], a[1]) { array c[3]; c = [0,0,0]; my_model = hfSphere(x, c, c); }"),
-              HasSubstr("third argument of 'hfsphere' is a number, but 'c' is an array"));
+              HasSubstr("third argument of 'hfSphere' is a number, but 'c' is an array"));
   EXPECT_THAT(compile_error("my_model(x[2], a[1]) { array c[3]; c = [0,0,0]; my_model = hfSphere(x, c, 1); }"),
-              HasSubstr("hfsphere"));
+              HasSubstr("'hfSphere'"));
 }
 
 }  // namespace

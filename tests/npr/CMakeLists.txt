@@ -12,7 +12,7 @@ add_executable(npr_volume_tests
 target_link_libraries(npr_volume_tests PRIVATE npr GTest::gtest_main)
 target_include_directories(npr_volume_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(npr_volume_tests PRIVATE -Wall -Wextra)
-gtest_discover_tests(npr_volume_tests TEST_PREFIX "npr.volume." PROPERTIES LABELS "npr;unit")
+hfnpr_gtests(npr_volume_tests "npr.volume." npr unit)
 
 add_subdirectory(strokes)
 add_subdirectory(media)

@@ -7,16 +7,14 @@ add_executable(stability_interpreter_tests interpreter_stability_tests.cpp)
 target_include_directories(stability_interpreter_tests PRIVATE ${PROJECT_SOURCE_DIR}/hfvox/src ${PROJECT_SOURCE_DIR}/tests/hfvox)
 target_link_libraries(stability_interpreter_tests PRIVATE hfvox_core GTest::gtest_main)
 target_compile_options(stability_interpreter_tests PRIVATE -Wall -Wextra)
-gtest_discover_tests(stability_interpreter_tests TEST_PREFIX "stability." PROPERTIES LABELS "stability;unit"
-                     DISCOVERY_TIMEOUT 60)
+hfnpr_gtests(stability_interpreter_tests "stability." stability unit)
 
 # New: lookups and crossings at plateaus, overshoots, tangencies and float extremes.
 add_executable(stability_crossing_tests crossing_stability_tests.cpp)
 target_include_directories(stability_crossing_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/npr)
 target_link_libraries(stability_crossing_tests PRIVATE npr GTest::gtest_main)
 target_compile_options(stability_crossing_tests PRIVATE -Wall -Wextra)
-gtest_discover_tests(stability_crossing_tests TEST_PREFIX "stability." PROPERTIES LABELS "stability;unit"
-                     DISCOVERY_TIMEOUT 60)
+hfnpr_gtests(stability_crossing_tests "stability." stability unit)
 
 # A case an existing test checks: hfnpr_stability_case(NAME TARGET Suite.Test) runs that one
 # test under the stability label; it fails if the test fails or no longer exists.

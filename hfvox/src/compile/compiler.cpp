@@ -21,6 +21,9 @@ using front::UnaryOp;
 
 namespace {
 
+// A name in a message as the user wrote it (names are matched in lower case).
+const std::string& shown(const Expr& e) { return e.written.empty() ? e.name : e.written; }
+
 struct Builtin {
   const char* name;
   Op op;
@@ -61,9 +64,12 @@ struct ObjectResult {
 // Names that statements may change (conservatively: any array passed to a call).
 void collect_assigned(const StmtList& list, std::set<std::string>& scalars, std::set<std::string>& arrays);
 void collect_in_expr(const Expr& e, std::set<std::string>& arrays) {
-  if (e.kind == Expr::Kind::Call)
+  if (e.kind == Expr::Kind::Call) {
     for (const auto& a : e.args)
       if (a->kind == Expr::Kind::Variable) arrays.insert(a->name);
+    // An object called with two arrays works on the caller's s[].
+    if (e.args.size() == 2) arrays.insert("s");
+  }
   for (const auto& a : e.args) collect_in_expr(*a, arrays);
 }
 void collect_assigned(const StmtList& list, std::set<std::string>& scalars, std::set<std::string>& arrays) {
@@ -355,16 +361,16 @@ class Compiler {
         auto it = env.scalars.find(e.name);
         if (it != env.scalars.end()) return it->second;
         if (env.arrays.count(e.name))
-          fail(e.pos, "'" + e.name + "' is an array: use one element, " + e.name + "[i]");
+          fail(e.pos, "'" + shown(e) + "' is an array: use one element, " + shown(e) + "[i]");
         if (find_builtin(e.name) || lib::find_function(e.name) || find_object(e.name))
-          fail(e.pos, "'" + e.name + "' is a function: call it with its arguments, " + e.name + "(...)");
-        fail(e.pos, "unknown variable '" + e.name + "': it is not assigned before this point");
+          fail(e.pos, "'" + shown(e) + "' is a function: call it with its arguments, " + shown(e) + "(...)");
+        fail(e.pos, "unknown variable '" + shown(e) + "': it is not assigned before this point");
       }
       case Expr::Kind::Element: {
         const std::vector<int>* arr = array(env, e.name);
         if (!arr) {
-          if (env.scalars.count(e.name)) fail(e.pos, "'" + e.name + "' is a number, not an array");
-          fail(e.pos, "unknown array '" + e.name + "'");
+          if (env.scalars.count(e.name)) fail(e.pos, "'" + shown(e) + "' is a number, not an array");
+          fail(e.pos, "unknown array '" + shown(e) + "'");
         }
         std::vector<int> elems = *arr;  // expr() below may change env
         int idx = expr(*e.args[0], env, guard);
@@ -394,6 +400,8 @@ class Compiler {
   }
 
   // Chains such as a + b + c + ... are compiled along their left side without recursion.
+  // Operands are evaluated right to left, as the original interpreter runs its postfix code
+  // (last operand first): the order is visible when an operand modifies an array in place.
   int binary(const Expr& e, Env& env, int guard) {
     std::vector<const Expr*> spine;
     const Expr* left = &e;
@@ -401,11 +409,10 @@ class Compiler {
       spine.push_back(left);
       left = left->args[0].get();
     }
+    std::vector<int> rights(spine.size());
+    for (size_t i = 0; i < spine.size(); ++i) rights[i] = expr(*spine[i]->args[1], env, guard);
     int acc = expr(*left, env, guard);
-    for (auto it = spine.rbegin(); it != spine.rend(); ++it) {
-      int b = expr(*(*it)->args[1], env, guard);
-      acc = apply(**it, acc, b, guard);
-    }
+    for (size_t i = spine.size(); i-- > 0;) acc = apply(*spine[i], acc, rights[i], guard);
     return acc;
   }
 
@@ -450,30 +457,30 @@ class Compiler {
     const int nargs = static_cast<int>(e.args.size());
     if (const Builtin* bi = find_builtin(e.name)) {
       if (nargs != bi->args)
-        fail(e.pos, "'" + e.name + "' takes " + std::to_string(bi->args) + " argument" + (bi->args > 1 ? "s" : "") +
+        fail(e.pos, "'" + shown(e) + "' takes " + std::to_string(bi->args) + " argument" + (bi->args > 1 ? "s" : "") +
                         ", found " + std::to_string(nargs));
       for (int k = 0; k < nargs; ++k) scalar_arg(e, k, env);
+      if (bi->args == 1) return op1(bi->op, expr(*e.args[0], env, guard), guard);
+      int b = expr(*e.args[1], env, guard);  // last argument first, as the original
       int a = expr(*e.args[0], env, guard);
-      if (bi->args == 1) return op1(bi->op, a, guard);
-      int b = expr(*e.args[1], env, guard);
       return op2(bi->op, a, b, guard);
     }
     if (const lib::Function* f = lib::find_function(e.name)) return library_call(e, *f, env, guard);
     if (const ObjectDef* o = find_object(e.name)) return object_call(e, *o, env, guard);
-    fail(e.pos, "unknown function '" + e.name + "'");
+    fail(e.pos, "unknown function '" + shown(e) + "'");
   }
 
   // A scalar argument must not name an array.
   void scalar_arg(const Expr& call, int k, Env& env) {
     const Expr& a = *call.args[k];
     if (a.kind == Expr::Kind::Variable && env.arrays.count(a.name) && !env.scalars.count(a.name))
-      fail(a.pos, "the " + arg_name(k) + " of '" + call.name + "' is a number, but '" + a.name + "' is an array");
+      fail(a.pos, "the " + arg_name(k) + " of '" + shown(call) + "' is a number, but '" + shown(a) + "' is an array");
   }
 
   std::vector<int>& array_arg(const Expr& call, int k, Env& env) {
     const Expr& a = *call.args[k];
     if (a.kind != Expr::Kind::Variable || !env.arrays.count(a.name))
-      fail(a.pos, "the " + arg_name(k) + " of '" + call.name + "' must be an array name (x, a, s or an array declared with 'array')");
+      fail(a.pos, "the " + arg_name(k) + " of '" + shown(call) + "' must be an array name (x, a, s or an array declared with 'array')");
     return env.arrays[a.name];
   }
 
@@ -482,10 +489,10 @@ class Compiler {
     int required = 0;
     for (const lib::Param& p : f.params) required += !p.optional;
     const int total = static_cast<int>(f.params.size());
-    if (nargs > 32) fail(e.pos, "'" + e.name + "': more than 32 arguments");
+    if (nargs > 32) fail(e.pos, "'" + shown(e) + "': more than 32 arguments");
     if (nargs < required || nargs > total) {
       std::string want = required == total ? std::to_string(total) : std::to_string(required) + " to " + std::to_string(total);
-      fail(e.pos, "'" + e.name + "' takes " + want + " arguments, found " + std::to_string(nargs));
+      fail(e.pos, "'" + shown(e) + "' takes " + want + " arguments, found " + std::to_string(nargs));
     }
     Instr in;
     in.op = Op::LibCall;
@@ -494,17 +501,24 @@ class Compiler {
     std::vector<int> sizes;
     std::vector<std::string> inout_arrays;
     int out_count = 0;
+    // Arguments are evaluated last to first, as the original interpreter does: an array argument
+    // holds the values it has after the calls in the arguments to its right.
+    std::vector<std::vector<int>> arg_regs(nargs);
+    for (int k = nargs - 1; k >= 0; --k) {
+      if (f.params[k].kind == lib::ParamKind::Scalar) {
+        scalar_arg(e, k, env);
+        arg_regs[k].push_back(expr(*e.args[k], env, guard));
+      } else {
+        arg_regs[k] = array_arg(e, k, env);
+      }
+    }
     for (int k = 0; k < nargs; ++k) {
       const lib::Param& p = f.params[k];
       LibArg arg;
-      std::vector<int> regs;
-      if (p.kind == lib::ParamKind::Scalar) {
-        scalar_arg(e, k, env);
-        regs.push_back(expr(*e.args[k], env, guard));
-      } else {
-        regs = array_arg(e, k, env);
+      std::vector<int>& regs = arg_regs[k];
+      if (p.kind != lib::ParamKind::Scalar) {
         if (p.min_size > 0 && static_cast<int>(regs.size()) < p.min_size)
-          fail(e.args[k]->pos, "the " + arg_name(k) + " of '" + e.name + "' needs at least " + std::to_string(p.min_size) +
+          fail(e.args[k]->pos, "the " + arg_name(k) + " of '" + shown(e) + "' needs at least " + std::to_string(p.min_size) +
                                    " values, '" + e.args[k]->name + "' has " + std::to_string(regs.size()));
         if (p.kind == lib::ParamKind::ArrayInOut) {
           arg.in_out = true;
@@ -526,7 +540,7 @@ class Compiler {
       in.lib_args.push_back(std::move(arg));
     }
     if (f.check) {
-      if (const char* msg = f.check(sizes.data(), nargs)) fail(e.pos, "'" + e.name + "': " + msg);
+      if (const char* msg = f.check(sizes.data(), nargs)) fail(e.pos, "'" + shown(e) + "': " + msg);
     }
     std::vector<int> outs;
     int result = B_.emit_call(std::move(in), out_count, outs);
@@ -556,9 +570,19 @@ class Compiler {
         fail(e.args[k]->pos, "object '" + o.written_name + "' takes " + what[k] + "[" + std::to_string(want[k]) + "], but '" +
                                  e.args[k]->name + "' has " + std::to_string(arrays[k].size()) + " values");
     }
-    if (nargs == 2) arrays[2] = std::vector<int>(s_dim, B_.constant(0.0));
+    // Without a third array the callee works on the caller's own s[] (its first s_dim values),
+    // and they come back, as in the original (which allows this only for a callee with s[1]).
+    std::vector<int>& caller_s = env.arrays["s"];
+    if (nargs == 2) {
+      arrays[2].assign(s_dim, B_.constant(0.0));
+      for (int k = 0; k < s_dim && k < static_cast<int>(caller_s.size()); ++k) arrays[2][k] = caller_s[k];
+    }
     ObjectResult r = object(o, arrays[0], arrays[1], arrays[2], guard);
-    if (nargs == 3) env.arrays[e.args[2]->name] = r.s;  // the callee's s[] is copied back
+    if (nargs == 3) {
+      env.arrays[e.args[2]->name] = r.s;  // the callee's s[] is copied back
+    } else {
+      for (int k = 0; k < s_dim && k < static_cast<int>(caller_s.size()); ++k) caller_s[k] = r.s[k];
+    }
     return r.value;
   }
 

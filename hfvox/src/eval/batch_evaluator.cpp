@@ -16,7 +16,7 @@ BatchEvaluator::BatchEvaluator(std::shared_ptr<const CompiledModel> model)
   const compile::Tape& t = model_->tape;
   regs_.assign(static_cast<size_t>(std::max(t.register_count, 1)) * kBatch, 0.0);
   for (const auto& [r, v] : t.constants) std::fill_n(regs_.begin() + static_cast<std::ptrdiff_t>(r) * kBatch, kBatch, v);
-  scratch_.assign(static_cast<size_t>(std::max(t.lib_scratch, 1)), 0.0);
+  scratch_.assign(static_cast<size_t>(t.lib_scratch + 1) * kBatch, 0.0);  // see run_instruction
   err_.assign(kBatch, 0);
   steps_.assign(kBatch, 0);
 }

@@ -66,6 +66,80 @@ struct Lanes {
   }
 };
 
+// Lanes a batch library call handles at once, and argument values it takes per point.
+constexpr int kMaxBatchLanes = 256;
+constexpr int kMaxBatchValues = 64;
+static_assert(error_bit(ErrorKind::Model) == (1u << static_cast<unsigned>(ErrorKind::Model)),
+              "lib::BatchContext sets the evaluator's error bits");
+
+// A library call through the function's batch entry point (library.h): one call for every
+// active lane below n. Constant arguments are passed once; the others as their registers when
+// every lane is active, else compacted to the active lanes in scratch ((values + 1) * stride
+// doubles). Returns false where the per-point loop must run instead.
+bool run_batch_call(const Instr& in, double* regs, int stride, int w, int n, std::uint32_t* err, const Lanes& L,
+                    lib::CallContext& ctx, double* scratch) {
+  auto R = [&](int r) { return regs + static_cast<std::ptrdiff_t>(r) * stride; };
+  const int nargs = static_cast<int>(in.lib_args.size());
+  if (nargs > 32 || w > kMaxBatchLanes) return false;
+  int values = 0;
+  for (const compile::LibArg& arg : in.lib_args) {
+    if (arg.in_out) return false;
+    if (!arg.is_constant) values += arg.size;
+  }
+  if (values > kMaxBatchValues) return false;
+
+  int lanes[kMaxBatchLanes];
+  int active = 0;
+  for (int i = 0; i < n; ++i)
+    if (L.active(i)) lanes[active++] = i;
+  const bool compact = active < n;
+  if (compact && scratch == nullptr) return false;
+
+  double* d = R(in.dst);
+  const double* ptrs[kMaxBatchValues];
+  lib::BatchArg args[32];
+  int v = 0;
+  for (int k = 0; k < nargs; ++k) {
+    const compile::LibArg& arg = in.lib_args[k];
+    args[k].size = arg.size;
+    if (arg.is_constant) {
+      args[k].uniform = arg.constant.data();
+      continue;
+    }
+    args[k].lanes = ptrs + v;
+    for (int j = 0; j < arg.size; ++j, ++v) {
+      const double* r = R(in.list[arg.first + j]);
+      if (!compact) {
+        ptrs[v] = r;
+        continue;
+      }
+      double* c = scratch + static_cast<std::ptrdiff_t>(v) * stride;
+      for (int a = 0; a < active; ++a) c[a] = r[lanes[a]];
+      ptrs[v] = c;
+    }
+  }
+  if (!compact) {
+    if (n > 0) {
+      lib::BatchContext bctx(ctx.noise_tables(), err);
+      in.fn->batch(args, nargs, n, d, bctx);
+    }
+    for (int i = n; i < w; ++i) d[i] = 0.0;
+    return true;
+  }
+  double* out = scratch + static_cast<std::ptrdiff_t>(values) * stride;
+  std::uint32_t errs[kMaxBatchLanes] = {};
+  if (active > 0) {
+    lib::BatchContext bctx(ctx.noise_tables(), errs);
+    in.fn->batch(args, nargs, active, out, bctx);
+  }
+  for (int i = 0; i < w; ++i) d[i] = 0.0;
+  for (int a = 0; a < active; ++a) {
+    d[lanes[a]] = out[a];
+    err[lanes[a]] |= errs[a];
+  }
+  return true;
+}
+
 }  // namespace
 
 void run_instruction(const Instr& in, double* regs, int stride, int w, int n, std::uint32_t* err,
@@ -259,6 +333,7 @@ void run_instruction(const Instr& in, double* regs, int stride, int w, int n, st
       break;
 
     case Op::LibCall: {
+      if (in.fn->batch && run_batch_call(in, regs, stride, w, n, err, L, ctx, scratch)) break;
       // One call per point, its arguments gathered from the registers (constant arrays are
       // passed as they are, without copying, unless the function modifies them).
       const int nargs = static_cast<int>(in.lib_args.size());

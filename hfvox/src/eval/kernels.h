@@ -32,7 +32,8 @@ constexpr std::uint32_t error_bit(ErrorKind k) { return 1u << static_cast<unsign
 
 // Runs one instruction that is not control flow over lanes [0, width) (width a multiple of
 // kLaneMultiple); register r of lane i is regs[r * stride + i]. Library calls run only for
-// lanes below n whose guard is set. scratch holds Tape::lib_scratch doubles.
+// lanes below n whose guard is set. scratch holds (Tape::lib_scratch + 1) * stride doubles
+// (or is nullptr, for calls whose arguments are all constant: the constant folder).
 void run_instruction(const compile::Instr& in, double* regs, int stride, int width, int n,
                      std::uint32_t* err, lib::CallContext& ctx, double* scratch);
 

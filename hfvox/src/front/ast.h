@@ -38,7 +38,8 @@ struct Expr {
   Kind kind;
   SourcePos pos;
   double number = 0;         // Number
-  std::string name;          // Variable, Element (array), Call (function or object)
+  std::string name;          // Variable, Element (array), Call (function or object); lower case
+  std::string written;       // the same name as written in the file (for messages)
   UnaryOp unary_op{};        // Unary
   BinaryOp binary_op{};      // Binary
   std::vector<ExprPtr> args; // Element: {index}; Call: arguments; Unary: {operand}; Binary: {lhs, rhs}

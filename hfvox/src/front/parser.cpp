@@ -373,6 +373,7 @@ class Parser {
       case Tok::Ident: {
         next();
         e->name = t.text;
+        e->written = t.written;
         if (accept(Tok::LBracket)) {
           e->kind = Expr::Kind::Element;
           e->args.push_back(arithmetic());

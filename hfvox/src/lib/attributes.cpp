@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lib/batch_call.h"
 #include "lib/common.h"
 #include "lib/functions.h"
 #include "lib/noise.h"
@@ -156,6 +157,16 @@ double a_noise_p(const ArrayRef* args, int, CallContext& ctx) {
 // hfA_Turbulence(x, freq): lib/noise.h's turbulence; in [0, 1] for 1 <= freq < 2.
 double a_turbulence(const ArrayRef* args, int, CallContext& ctx) {
   return ctx.noise().turbulence(array(args, 0), scalar(args, 1));
+}
+
+// The batch form: eight points per vector where the frequency is the same for every point.
+void a_turbulence_batch(const BatchArg* args, int nargs, int n, double* out, BatchContext& ctx) {
+  if (args[0].is_uniform() || !args[1].is_uniform()) {
+    batch_per_point(a_turbulence, args, nargs, n, out, ctx);
+    return;
+  }
+  ctx.noise().turbulence_points(args[0].lanes[0], args[0].lanes[1], args[0].lanes[2], args[1].uniform[0], n, out,
+                                best_simd_level());
 }
 
 // hfA_SetColor(f, s, r, g, b): s = (r, g, b) where f >= 0. Returns 1.

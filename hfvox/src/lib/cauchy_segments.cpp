@@ -85,6 +85,24 @@ double cauchy_segments_avx2(const PreparedSegments& segs, const double* x) {
   return cauchy_segments_avx2_rows(segs.data.data(), segs.padded, x);
 }
 
+void cauchy_points(const PreparedSegments& segs, const double* px, const double* py, const double* pz,
+                   int n, double* out, SimdLevel level) {
+  switch (level) {
+    case SimdLevel::Avx512:
+      cauchy_points_avx512_rows(segs.data.data(), segs.padded, segs.n, px, py, pz, n, out);
+      return;
+    case SimdLevel::Avx2:
+      cauchy_points_avx2_rows(segs.data.data(), segs.padded, segs.n, px, py, pz, n, out);
+      return;
+    case SimdLevel::Scalar:
+      for (int i = 0; i < n; ++i) {
+        const double x[3] = {px[i], py[i], pz[i]};
+        out[i] = cauchy_segments_scalar(segs, x);
+      }
+      return;
+  }
+}
+
 namespace {
 
 using Kernel = double (*)(const PreparedSegments&, const double*);

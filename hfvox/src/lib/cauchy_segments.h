@@ -23,6 +23,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "lib/simd_level.h"
+
 namespace hfvox::lib::detail {
 
 // theta - sin(theta) cos(theta) by its Taylor series in phi = 2 theta below this |theta|:
@@ -61,6 +63,19 @@ double cauchy_segments_avx2(const PreparedSegments& segs, const double* x);
 // The AVX2 kernel itself, on the raw rows of PreparedSegments (its file touches no inline C++
 // code, see cauchy_segments_avx2.cpp).
 double cauchy_segments_avx2_rows(const double* data, int padded, const double* x);
+
+// The sum over the segments at n points at once (point i at (px[i], py[i], pz[i])), into
+// out[0..n): for each point the sum of cauchy_segment over the active segments in order, as
+// cauchy_segments_scalar adds them; the vector levels run 8 (AVX-512) or 4 (AVX2) points per
+// vector, one segment at a time. `level` must be supported (simd_level.h).
+void cauchy_points(const PreparedSegments& segs, const double* px, const double* py, const double* pz,
+                   int n, double* out, SimdLevel level);
+// The vector kernels on the raw rows of PreparedSegments (files of their own, see above).
+void cauchy_points_avx2_rows(const double* data, int padded, int nseg, const double* px, const double* py,
+                             const double* pz, int n, double* out);
+void cauchy_points_avx512_rows(const double* data, int padded, int nseg, const double* px, const double* py,
+                               const double* pz, int n, double* out);
+
 void prepare_segments(const double* begin, const double* end, const double* s, int n,
                       PreparedSegments* out);
 

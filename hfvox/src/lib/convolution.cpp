@@ -3,6 +3,7 @@
 // skeleton of points, segments, arcs or triangles, minus the threshold T.
 #include <cmath>
 
+#include "lib/batch_call.h"
 #include "lib/cauchy_segments.h"
 #include "lib/common.h"
 #include "lib/functions.h"
@@ -50,6 +51,41 @@ double conv_curve(const ArrayRef* args, int, CallContext& ctx) {
       cauchy_segments(v, v + 3, array(args, 2), size(args, 2), array(args, kX), &zero_length);
   if (zero_length) ctx.raise(ErrorKind::Model, "hfConvCurve: a segment has zero length");
   return f - scalar(args, 3);
+}
+
+namespace {
+
+// The batch form of hfConvCurve and hfConvLine: with the skeleton (segments begin_k -> end_k,
+// widths s) the same for every point, the segments are prepared once for the batch and the
+// points go through the vector kernel; f - T into out. A zero-length segment is skipped and
+// raises a model error at every point, as at each point of the per-point form.
+void segments_batch(const double* begin, const double* end, const double* s, int nseg, const BatchArg& x,
+                    const BatchArg& T, int n, double* out, BatchContext& ctx) {
+  thread_local PreparedSegments segs;
+  prepare_segments(begin, end, s, nseg, &segs);
+  cauchy_points(segs, x.lanes[0], x.lanes[1], x.lanes[2], n, out, best_simd_level());
+  for (int i = 0; i < n; ++i) out[i] -= T.at(0, i);
+  if (segs.zero_length)
+    for (int i = 0; i < n; ++i) ctx.raise(i, ErrorKind::Model);
+}
+
+}  // namespace
+
+void conv_curve_batch(const BatchArg* args, int nargs, int n, double* out, BatchContext& ctx) {
+  if (args[kX].is_uniform() || !args[1].is_uniform() || !args[2].is_uniform()) {
+    batch_per_point(conv_curve, args, nargs, n, out, ctx);
+    return;
+  }
+  const double* v = args[1].uniform;
+  segments_batch(v, v + 3, args[2].uniform, args[2].size, args[kX], args[3], n, out, ctx);
+}
+
+void conv_line_batch(const BatchArg* args, int nargs, int n, double* out, BatchContext& ctx) {
+  if (args[kX].is_uniform() || !args[1].is_uniform() || !args[2].is_uniform() || !args[3].is_uniform()) {
+    batch_per_point(conv_line, args, nargs, n, out, ctx);
+    return;
+  }
+  segments_batch(args[1].uniform, args[2].uniform, args[3].uniform, args[3].size, args[kX], args[4], n, out, ctx);
 }
 
 // hfConvLineR(x, begin, end, R): segments of kernel width S = 1/R for R < 1 (else 1), the sum

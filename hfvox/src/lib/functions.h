@@ -7,6 +7,7 @@
 namespace hfvox::lib::fn {
 
 #define HFVOX_LIB_FN(name) double name(const ArrayRef* args, int nargs, CallContext& ctx)
+#define HFVOX_LIB_BATCH_FN(name) void name(const BatchArg* args, int nargs, int n, double* out, BatchContext& ctx)
 
 // primitives.cpp
 HFVOX_LIB_FN(sphere);
@@ -65,6 +66,8 @@ HFVOX_LIB_FN(conv_line_r);
 HFVOX_LIB_FN(conv_arc);
 HFVOX_LIB_FN(conv_triangle);
 HFVOX_LIB_FN(conv_curve);
+HFVOX_LIB_BATCH_FN(conv_line_batch);
+HFVOX_LIB_BATCH_FN(conv_curve_batch);
 HFVOX_LIB_FN(conv_mesh);
 
 // bezier.cpp
@@ -94,6 +97,7 @@ HFVOX_LIB_FN(a_circles);
 HFVOX_LIB_FN(a_noise_g);
 HFVOX_LIB_FN(a_noise_p);
 HFVOX_LIB_FN(a_turbulence);
+HFVOX_LIB_BATCH_FN(a_turbulence_batch);
 HFVOX_LIB_FN(a_set_color);
 HFVOX_LIB_FN(a_set_attributes);
 HFVOX_LIB_FN(a_lerp);

@@ -7,6 +7,11 @@
 // (the transformations hfShift3D, hfRotate3DX, ..., and the attribute setters hfA_*) declare
 // that parameter ParamKind::ArrayInOut; the evaluator copies it back after the call.
 //
+// A function may also offer a batch entry point (BatchFn), which the evaluator calls once for a
+// whole batch of points instead of once per point: arguments that are the same for every point
+// (compile-time constants such as a skeleton's vertices) come once, the others as one array of
+// values per element. Batch and per-point entry points give the same values up to rounding.
+//
 // The library is pure: no globals, no I/O. Everything a function needs beyond its arguments
 // (noise tables, error sink) comes through CallContext.
 #pragma once
@@ -44,6 +49,7 @@ class CallContext {
  public:
   explicit CallContext(const NoiseTables* noise) : noise_(noise) {}
   const NoiseTables& noise() const { return *noise_; }
+  const NoiseTables* noise_tables() const { return noise_; }
   // `what` must be a string literal (static storage): e.g. "hfConvCurve: zero-length segment".
   void raise(ErrorKind kind, const char* what) {
     if (!raised_) {
@@ -67,6 +73,33 @@ class CallContext {
 // args has exactly as many entries as the call has arguments (optional ones omitted at the end).
 using Fn = double (*)(const ArrayRef* args, int nargs, CallContext& ctx);
 
+// One argument of a batch call over n points: either `uniform`, the `size` values every point
+// shares, or `lanes`, where lanes[j][i] is value j of the argument at point i.
+struct BatchArg {
+  const double* uniform = nullptr;
+  const double* const* lanes = nullptr;
+  int size = 1;
+  bool is_uniform() const { return uniform != nullptr; }
+  double at(int j, int i) const { return uniform ? uniform[j] : lanes[j][i]; }
+};
+
+// Where a batch call reports problems: point i's error kinds are the bits 1 << kind of
+// errors[i] (the evaluator's own per-point error words).
+class BatchContext {
+ public:
+  BatchContext(const NoiseTables* noise, std::uint32_t* errors) : noise_(noise), errors_(errors) {}
+  const NoiseTables& noise() const { return *noise_; }
+  const NoiseTables* noise_tables() const { return noise_; }
+  void raise(int point, ErrorKind kind) { errors_[point] |= 1u << static_cast<unsigned>(kind); }
+
+ private:
+  const NoiseTables* noise_;
+  std::uint32_t* errors_;
+};
+
+// Writes out[0..n) for n >= 1 points. Only for functions without ArrayInOut parameters.
+using BatchFn = void (*)(const BatchArg* args, int nargs, int n, double* out, BatchContext& ctx);
+
 // Checks the array sizes of a call before evaluation (sizes[i] is 1 for scalars). Returns
 // nullptr when they fit, else a message such as "vect must hold 3 values per vertex".
 using SizeCheck = const char* (*)(const int* sizes, int nargs);
@@ -76,6 +109,7 @@ struct Function {
   std::vector<Param> params;
   Fn fn;
   SizeCheck check = nullptr;
+  BatchFn batch = nullptr;  // optional; without it the evaluator calls fn once per point
 };
 
 // Every function of the standard and attribute libraries.

@@ -60,6 +60,12 @@ NoiseTables::NoiseTables(std::uint64_t seed) : seed_(seed) {
     perm_[256 + i] = perm_[i];
     grad_[256 + i] = grad_[i];
   }
+  for (int i = 0; i < 512; ++i) {
+    perm32_[i] = perm_[i];
+    gx_[i] = grad_[i].x;
+    gy_[i] = grad_[i].y;
+    gz_[i] = grad_[i].z;
+  }
 }
 
 double NoiseTables::gradient_noise(double x, double y, double z) const {
@@ -96,6 +102,18 @@ double NoiseTables::turbulence(const double* p, double freq) const {
     t += std::fabs(gradient_noise(p[0] * freq, p[1] * freq, p[2] * freq)) / freq;
   }
   return t;
+}
+
+void NoiseTables::turbulence_points(const double* px, const double* py, const double* pz, double freq, int n,
+                                    double* out, detail::SimdLevel level) const {
+  if (level == detail::SimdLevel::Avx512 && std::isfinite(freq)) {
+    detail::turbulence_avx512({perm32_.data(), gx_.data(), gy_.data(), gz_.data()}, px, py, pz, freq, n, out);
+    return;
+  }
+  for (int i = 0; i < n; ++i) {
+    const double p[3] = {px[i], py[i], pz[i]};
+    out[i] = turbulence(p, freq);
+  }
 }
 
 }  // namespace hfvox::lib

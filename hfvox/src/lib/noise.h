@@ -39,7 +39,27 @@
 #include <array>
 #include <cstdint>
 
+#include "lib/simd_level.h"
+
 namespace hfvox::lib {
+
+namespace detail {
+
+// The tables in the form the AVX-512 kernel gathers from: 32-bit permutation entries and the
+// gradients' coordinates in separate rows (512 entries each, repeated as above).
+struct NoiseRows {
+  const std::int32_t* perm;
+  const double* gx;
+  const double* gy;
+  const double* gz;
+};
+
+// turbulence_points for AVX-512 (noise_avx512.cpp), freq finite: eight points per vector, the
+// same operations in the same order as the scalar code, so the same values bit for bit.
+void turbulence_avx512(const NoiseRows& rows, const double* px, const double* py, const double* pz,
+                       double freq, int n, double* out);
+
+}  // namespace detail
 
 class NoiseTables {
  public:
@@ -55,6 +75,12 @@ class NoiseTables {
   // t(p, freq) above, p a 3-D point.
   double turbulence(const double* p, double freq) const;
 
+  // turbulence at n points, point i at (px[i], py[i], pz[i]), into out[0..n): the same values
+  // as turbulence(), eight points at a time at level Avx512 (a supported level; Avx2 runs the
+  // scalar code).
+  void turbulence_points(const double* px, const double* py, const double* pz, double freq, int n,
+                         double* out, detail::SimdLevel level) const;
+
  private:
   struct Gradient {
     double x, y, z;
@@ -62,6 +88,9 @@ class NoiseTables {
   std::uint64_t seed_;
   std::array<std::uint16_t, 512> perm_{};
   std::array<Gradient, 512> grad_{};
+  // The same tables as NoiseRows (for the vector kernels).
+  std::array<std::int32_t, 512> perm32_{};
+  std::array<double, 512> gx_{}, gy_{}, gz_{};
 };
 
 }  // namespace hfvox::lib

@@ -37,6 +37,21 @@ double guarded(const ArrayRef* args, int nargs, CallContext& ctx) {
   return v;
 }
 
+// The batch form of guarded: the same saturation at every point.
+template <BatchFn F>
+void guarded_batch(const BatchArg* args, int nargs, int n, double* out, BatchContext& ctx) {
+  F(args, nargs, n, out, ctx);
+  for (int i = 0; i < n; ++i) {
+    if (std::isfinite(out[i])) continue;
+    if (std::isnan(out[i])) {
+      ctx.raise(i, ErrorKind::Model);
+      out[i] = kRejected;
+    } else {
+      out[i] = out[i] > 0 ? DBL_MAX : -DBL_MAX;
+    }
+  }
+}
+
 constexpr Param R{ParamKind::Scalar, 0, false};
 constexpr Param R_opt{ParamKind::Scalar, 0, true};
 constexpr Param A{ParamKind::Array, 1, false};
@@ -196,11 +211,13 @@ std::vector<Function> make_table() {
       {"hfblendint", {R, R, R, R, R}, guarded<blend_int>},
       // convolution surfaces
       {"hfconvpoint", {A3, A3, A, R}, guarded<fn::conv_point>, check::conv_point},
-      {"hfconvline", {A3, A3, A3, A, R}, guarded<fn::conv_line>, check::conv_line},
+      {"hfconvline", {A3, A3, A3, A, R}, guarded<fn::conv_line>, check::conv_line,
+       guarded_batch<fn::conv_line_batch>},
       {"hfconvliner", {A3, A3, A3, R}, guarded<fn::conv_line_r>, check::conv_line_r},
       {"hfconvarc", {A3, A3, A, A, A3, A, A, R}, guarded<fn::conv_arc>, check::conv_arc},
       {"hfconvtriangle", {A3, A3, A, R}, guarded<fn::conv_triangle>, check::conv_triangle},
-      {"hfconvcurve", {A3, A3, A, R}, guarded<fn::conv_curve>, check::conv_curve},
+      {"hfconvcurve", {A3, A3, A, R}, guarded<fn::conv_curve>, check::conv_curve,
+       guarded_batch<fn::conv_curve_batch>},
       {"hfconvmesh", {A3, A3, A3, A, R}, guarded<fn::conv_mesh>, check::conv_mesh},
       {"hfbeziervolume", {A3, R, R, R, A3, A}, guarded<bezier_volume>, check::bezier},
       // distance primitives and operations
@@ -225,7 +242,7 @@ std::vector<Function> make_table() {
       {"hfa_circles", {A3, IO, A, A}, guarded<a_circles, 1>, check::circles},
       {"hfa_noiseg", {A3, R, R}, guarded<a_noise_g>},
       {"hfa_noisep", {A3}, guarded<a_noise_p>},
-      {"hfa_turbulence", {A3, R}, guarded<a_turbulence>},
+      {"hfa_turbulence", {A3, R}, guarded<a_turbulence>, nullptr, guarded_batch<a_turbulence_batch>},
       {"hfa_setcolor", {R, IO3, R, R, R}, guarded<a_set_color, 1>},
       {"hfa_setattributes", {R, IO, A}, guarded<a_set_attributes, 1>},
       {"hfa_lerp", {IO, A, A, R, R, R}, guarded<a_lerp, 0>, check::lerp},

@@ -5,7 +5,7 @@ add_executable(hfvox_lib_tests ${HFVOX_LIB_TEST_SOURCES})
 target_include_directories(hfvox_lib_tests PRIVATE ${PROJECT_SOURCE_DIR}/hfvox/src)
 target_link_libraries(hfvox_lib_tests PRIVATE hfvox_core GTest::gtest_main)
 target_compile_options(hfvox_lib_tests PRIVATE -Wall -Wextra)
-gtest_discover_tests(hfvox_lib_tests TEST_PREFIX "hfvox.lib." DISCOVERY_TIMEOUT 60)
+hfnpr_gtests(hfvox_lib_tests "hfvox.lib." unit)
 
 # Speed of the functions the steam model spends its time in (not a test: run it by hand,
 # build/bin/hfvox_lib_benchmark).

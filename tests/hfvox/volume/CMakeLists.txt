@@ -6,9 +6,4 @@ target_link_libraries(hfvox_volume_tests PRIVATE hfvox_core npr OpenVDB::openvdb
   GTest::gtest_main)
 target_compile_definitions(hfvox_volume_tests PRIVATE HFVOX_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 target_compile_options(hfvox_volume_tests PRIVATE -Wall -Wextra)
-gtest_discover_tests(hfvox_volume_tests DISCOVERY_TIMEOUT 60 TEST_LIST hfvox_volume_unit_tests)
-# Two labels: gtest_discover_tests flattens a list given in PROPERTIES, so they are set from an
-# include file that CTest reads after the discovered tests (which define the TEST_LIST variable).
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/volume_labels.cmake
-  "set_tests_properties(\${hfvox_volume_unit_tests} PROPERTIES LABELS \"unit;volume\")\n")
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/volume_labels.cmake)
+hfnpr_gtests(hfvox_volume_tests "" unit volume)

@@ -2,4 +2,4 @@
 add_executable(npr_media_tests media_style_tests.cpp frame_record_tests.cpp volume_series_tests.cpp)
 target_link_libraries(npr_media_tests PRIVATE npr GTest::gtest_main)
 target_compile_options(npr_media_tests PRIVATE -Wall -Wextra)
-gtest_discover_tests(npr_media_tests TEST_PREFIX "npr.media." PROPERTIES LABELS "npr;unit")
+hfnpr_gtests(npr_media_tests "npr.media." npr unit)

@@ -7,4 +7,4 @@ add_executable(npr_stroke_tests
 target_link_libraries(npr_stroke_tests PRIVATE npr GTest::gtest_main)
 target_include_directories(npr_stroke_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(npr_stroke_tests PRIVATE -Wall -Wextra)
-gtest_discover_tests(npr_stroke_tests TEST_PREFIX "npr.strokes." PROPERTIES LABELS "npr;unit")
+hfnpr_gtests(npr_stroke_tests "npr.strokes." npr unit)

@@ -1,13 +1,18 @@
 // Google Benchmark of the library functions the steam model spends its time in (thesis Figure
 // 9): hfConvCurve on the 9-segment steam skeleton and hfA_Turbulence(x, 1.5), called through
-// the registry as the interpreter calls them, over the points of a 200^3 grid's slab.
+// the registry as the interpreter calls them, over the points of a 200^3 grid's slab: once per
+// point (Fn), and in batches of 256 points (BatchFn, as the evaluator calls them), the batch
+// kernels also at each instruction set level (argument: 0 scalar, 1 AVX2, 2 AVX-512).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <vector>
 
 #include "lib/cauchy_segments.h"
 #include "lib/library.h"
 #include "lib/noise.h"
+#include "lib/simd_level.h"
 
 namespace hfvox::lib {
 namespace {
@@ -77,6 +82,91 @@ void BM_TurbulenceSteam(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(pts.size() / 3));
 }
 BENCHMARK(BM_TurbulenceSteam)->Arg(150)->Arg(105)->Arg(800);
+
+// The slice's points as coordinate rows (x, y, z), in batches of 256 as the evaluator runs them.
+struct SliceRows {
+  std::vector<double> x, y, z;
+  SliceRows() {
+    const std::vector<double> p = slice_points();
+    for (size_t k = 0; k < p.size(); k += 3) {
+      x.push_back(p[k]);
+      y.push_back(p[k + 1]);
+      z.push_back(p[k + 2]);
+    }
+  }
+  int size() const { return static_cast<int>(x.size()); }
+};
+constexpr int kBatch = 256;
+
+void BM_ConvCurveSteamBatch(benchmark::State& state) {
+  const Function* f = find_function("hfconvcurve");
+  std::vector<double> v = steam_vertices(), s(9, 1.5), T = {0.1}, out(kBatch);
+  const SliceRows rows;
+  NoiseTables noise;
+  std::vector<std::uint32_t> err(kBatch);
+  BatchContext ctx(&noise, err.data());
+  double sum = 0;
+  for (auto _ : state) {
+    for (int b = 0; b < rows.size(); b += kBatch) {
+      const int n = std::min(kBatch, rows.size() - b);
+      const double* p[3] = {&rows.x[b], &rows.y[b], &rows.z[b]};
+      BatchArg args[4] = {{nullptr, p, 3}, {v.data(), nullptr, 30}, {s.data(), nullptr, 9}, {T.data(), nullptr, 1}};
+      f->batch(args, 4, n, out.data(), ctx);
+      sum += out[0];
+    }
+  }
+  benchmark::DoNotOptimize(sum);
+  state.SetItemsProcessed(state.iterations() * rows.size());
+}
+BENCHMARK(BM_ConvCurveSteamBatch);
+
+void BM_ConvCurveSteamPointsKernel(benchmark::State& state) {
+  const auto level = static_cast<detail::SimdLevel>(state.range(0));
+  if (!detail::simd_level_supported(level)) {
+    state.SkipWithError("instruction set not supported by this CPU");
+    return;
+  }
+  std::vector<double> v = steam_vertices(), s(9, 1.5), out(kBatch);
+  const SliceRows rows;
+  detail::PreparedSegments segs;
+  detail::prepare_segments(v.data(), v.data() + 3, s.data(), 9, &segs);
+  double sum = 0;
+  for (auto _ : state) {
+    for (int b = 0; b < rows.size(); b += kBatch) {
+      const int n = std::min(kBatch, rows.size() - b);
+      detail::cauchy_points(segs, &rows.x[b], &rows.y[b], &rows.z[b], n, out.data(), level);
+      sum += out[0];
+    }
+  }
+  benchmark::DoNotOptimize(sum);
+  state.SetItemsProcessed(state.iterations() * rows.size());
+  state.SetLabel(detail::simd_level_name(level));
+}
+BENCHMARK(BM_ConvCurveSteamPointsKernel)->Arg(0)->Arg(1)->Arg(2);
+
+void BM_TurbulenceSteamBatch(benchmark::State& state) {
+  const auto level = static_cast<detail::SimdLevel>(state.range(1));
+  if (!detail::simd_level_supported(level)) {
+    state.SkipWithError("instruction set not supported by this CPU");
+    return;
+  }
+  const double freq = state.range(0) / 100.0;
+  std::vector<double> out(kBatch);
+  const SliceRows rows;
+  NoiseTables noise;
+  double sum = 0;
+  for (auto _ : state) {
+    for (int b = 0; b < rows.size(); b += kBatch) {
+      const int n = std::min(kBatch, rows.size() - b);
+      noise.turbulence_points(&rows.x[b], &rows.y[b], &rows.z[b], freq, n, out.data(), level);
+      sum += out[0];
+    }
+  }
+  benchmark::DoNotOptimize(sum);
+  state.SetItemsProcessed(state.iterations() * rows.size());
+  state.SetLabel(detail::simd_level_name(level));
+}
+BENCHMARK(BM_TurbulenceSteamBatch)->Args({150, 0})->Args({150, 2})->Args({800, 2});
 
 }  // namespace
 }  // namespace hfvox::lib
