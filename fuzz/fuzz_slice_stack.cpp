@@ -26,9 +26,12 @@ extern "C" const hfvox::volume::SliceImageIo* hfvox_slice_image_io();
 
 namespace {
 
-// Stacks beyond 64 MiB are refused (as hfvox stack --max-memory 64M would), so that a header
-// claiming 65535 x 65535 pixels is checked, not allocated.
-constexpr std::uint64_t kMaxBytes = std::uint64_t(64) << 20;
+// Stacks beyond 8 MiB are refused (as hfvox stack --max-memory 8M would), so that a header
+// claiming 65535 x 65535 pixels is checked, not allocated. The limit was 64 MiB until a 150-byte
+// TIFF claiming 65408 x 240 pixels in 3 slices (47 MB, fuzz/regressions/fuzz_slice_stack/
+// tiff_claiming_47_mb) took over 10 s per run under the sanitizers: linear work, not a hang
+// (hfvox stack reads that slice in 0.75 s), but it stalls the fuzzer.
+constexpr std::uint64_t kMaxBytes = std::uint64_t(8) << 20;
 
 void require(bool ok, const char* what) {
   if (!ok) {

@@ -30,6 +30,28 @@ TEST(Precedence, UnaryMinusBindsTighterThanPower) {
 
 TEST(Precedence, ParenthesesGroup) { EXPECT_DOUBLE_EQ(value("(1 + 2) * (3 - 1)"), 6.0); }
 
+// ---- evaluation order ----
+// The original runs postfix code that evaluates the last operand or argument first; the order
+// shows when one of them changes an array in place (hfShift3D turns xt = (1.5, 0, 0) into
+// (1, 0, 0), where the sphere of radius 1.2 is 1.44 - 1 = 0.44, against 1.44 - 2.25 first).
+const char* kShiftedCopy = "array xt[3], c0[3];\nxt = [x[1], x[2], x[3]];\nc0 = [0, 0, 0];\n";
+
+TEST(EvaluationOrder, TheRightOperandIsEvaluatedFirst) {
+  const std::string m = model_with(std::string(kShiftedCopy) + "my_model = hfSphere(xt, c0, 1.2) + hfShift3D(xt, 0.5, 0, 0) * 0;");
+  EXPECT_NEAR(run(m, {{1.5, 0, 0}})[0].values[0], 0.44, 1e-15);
+  const std::string chain = model_with(std::string(kShiftedCopy) +
+                                       "my_model = hfSphere(xt, c0, 1.2) - 1 + hfShift3D(xt, 0.5, 0, 0) * 0;");
+  EXPECT_NEAR(run(chain, {{1.5, 0, 0}})[0].values[0], 0.44 - 1, 1e-15) << "along a chain of operators too";
+}
+
+TEST(EvaluationOrder, TheLastArgumentIsEvaluatedFirst) {
+  const std::string builtin = model_with(std::string(kShiftedCopy) + "my_model = atan2(hfSphere(xt, c0, 1.2), hfShift3D(xt, 0.5, 0, 0));");
+  EXPECT_NEAR(run(builtin, {{1.5, 0, 0}})[0].values[0], std::atan2(0.44, 1.0), 1e-15);
+  // An array argument holds what the calls in the arguments to its right left in it.
+  const std::string library = model_with(std::string(kShiftedCopy) + "my_model = hfSphere(xt, c0, 1 + hfShift3D(xt, 0.5, 0, 0) * 0.2);");
+  EXPECT_NEAR(run(library, {{1.5, 0, 0}})[0].values[0], 0.44, 1e-15);
+}
+
 TEST(Precedence, TildeNegatesAndBackslashSubtractsSets) {
   EXPECT_DOUBLE_EQ(value("~x[1]", {2.5, 0, 0}), -2.5);
   EXPECT_DOUBLE_EQ(value("x[1] \\ x[2]", {1, 2, 0}), inter(1, -2));
@@ -254,6 +276,16 @@ TEST(Objects, ACalleeSArrayComesBackToTheCaller) {
       "paint(x[3], a[1], s[2]) { s[1] = x[1]; s[2] = 7; paint = 1; }\n"
       "my_model(x[3], a[1], s[2]) { f = paint(x, a, s); my_model = f + s[1] + s[2]; }\n";
   EXPECT_EQ(run(src, {{2, 0, 0}})[0].values[0], 10.0);
+}
+
+TEST(Objects, ACalleeGivenOnlyXAndAWorksOnTheCallersSAndCopiesItBack) {
+  // paint's s[1] is the caller's s[1] (3), which it turns into 3 * 10 + x[1]; s[2] stays.
+  const char* src =
+      "paint(x[3], a[1], s[1]) { s[1] = s[1] * 10 + x[1]; paint = 1; }\n"
+      "my_model(x[3], a[1], s[2]) { s[1] = 3; s[2] = 5; f = paint(x, a); my_model = f; }\n";
+  CompileOptions opt;
+  opt.outputs.s = {1, 2};
+  EXPECT_EQ(run(src, {{2, 0, 0}}, opt)[0].values, (std::vector<double>{1, 32, 5}));
 }
 
 TEST(Objects, NamesAreCaseInsensitiveAndCommentsAreIgnored) {

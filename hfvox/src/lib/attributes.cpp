@@ -98,13 +98,17 @@ double a_union(const ArrayRef* args, int, CallContext&) {
 namespace {
 
 // out = colors[k * len(out) ...] for the interval prob[k] <= value < prob[k+1]; unchanged when
-// the value lies in none. (The original also writes 1.1 one past the end of `colors`; we do not.)
+// the value lies in none. First, as the original does, colors[len(prob)] (0-based) is set to
+// 1.1 (so the look-up may read that 1.1, and the caller's colors keep it); where that index is
+// past the end of colors the original writes out of bounds, and we write nothing.
 void pick_interval(double value, const ArrayRef* args, int out_i, int colors_i, int prob_i) {
   double* out = array_inout(args, out_i);
-  const double* colors = array(args, colors_i);
+  double* colors = array_inout(args, colors_i);
   const double* prob = array(args, prob_i);
   const int n = size(args, out_i);
-  for (int i = 0; i + 1 < size(args, prob_i); ++i) {
+  const int n_prob = size(args, prob_i);
+  if (n_prob < size(args, colors_i)) colors[n_prob] = 1.0 + 0.1;
+  for (int i = 0; i + 1 < n_prob; ++i) {
     if (value >= prob[i] && value < prob[i + 1]) {
       copy(out, colors + n * i, n);
       return;
@@ -121,7 +125,8 @@ double cycle(double v) {
 }  // namespace
 
 // hfA_Crackles(x, out, freq, colors, prob): a crackle pattern from three Gardner noises (phase
-// the mean |coordinate|), used as the entry of the interval table prob -> colors. Returns 1.
+// the mean |coordinate|), used as the entry of the interval table prob -> colors (which gets
+// the original's 1.1, see pick_interval). Returns 1.
 double a_crackles(const ArrayRef* args, int, CallContext&) {
   const double* x = array(args, 0);
   const double freq = scalar(args, 2);
@@ -134,7 +139,8 @@ double a_crackles(const ArrayRef* args, int, CallContext&) {
 }
 
 // hfA_Circles(x, out, colors, prob): concentric spheres about the origin, value |x| mod 1 as
-// the table entry. Returns 1.
+// the entry of the interval table prob -> colors (which gets the original's 1.1, see
+// pick_interval). Returns 1.
 double a_circles(const ArrayRef* args, int, CallContext&) {
   const double* x = array(args, 0);
   const double r = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
@@ -221,9 +227,10 @@ double a_pulse(const ArrayRef* args, int, CallContext&) {
 
 namespace {
 
-// Interval table: entries e_0 < e_1 < ...; out gets row i of colormap for e_i <= t < e_{i+1},
-// row 0 below e_0 and the last row at or above the last entry. `smooth` interpolates rows i and
-// i+1 linearly inside the interval.
+// Interval table: entries e_0 < e_1 < ...; out gets row i of colormap for e_i <= t < e_{i+1}
+// and the last row wherever t lies in no interval: at or above the last entry, and also below
+// e_0, where the original copies row 0 and then, having marked no interval as found, overwrites
+// it with the last row. `smooth` interpolates rows i and i+1 linearly inside the interval.
 double look_up(const ArrayRef* args, bool smooth) {
   const double t = scalar(args, 0);
   double* out = array_inout(args, 1);
@@ -231,10 +238,6 @@ double look_up(const ArrayRef* args, bool smooth) {
   const double* e = array(args, 3);
   const int n = size(args, 1);
   const int ne = size(args, 3);
-  if (t < e[0]) {
-    copy(out, map, n);
-    return 1.0;
-  }
   for (int i = 0; i + 1 < ne; ++i) {
     if (t >= e[i] && t < e[i + 1]) {
       if (smooth) {

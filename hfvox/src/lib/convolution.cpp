@@ -166,25 +166,26 @@ void rotate_about_axis(double i, double j, double k, double c, double s, const d
 // As in the original: the angle gets EPS added and each axis component too (to avoid a zero
 // axis), arcs over 360 degrees are clamped, arcs over 180 degrees are split into a 180-degree
 // arc and the rest turned by 180 degrees, and degrees become radians with PI = 3.141592 (the
-// original's constant, kept so results agree). The original also writes the clamped theta and
-// the incremented angle back into the caller's arrays (so the angle drifts by EPS per call); we
-// leave the arrays alone, which gives every call the original's first-call value.
+// original's constant, kept so results agree). Like the original, the call writes the clamped
+// theta (at most 180) and the incremented angle back into the caller's arrays: a second call
+// with the same arrays turns its arcs by EPS more (both are in/out parameters).
 double conv_arc(const ArrayRef* args, int, CallContext&) {
   constexpr double kPi = 3.141592;
   constexpr double rd = kPi / 180.0;
   const double* x = array(args, kX);
   const double* center = array(args, 1);
   const double* radius = array(args, 2);
-  const double* theta = array(args, 3);
+  double* theta = array_inout(args, 3);
   const double* axis = array(args, 4);
-  const double* angle = array(args, 5);
+  double* angle = array_inout(args, 5);
   const double* S = array(args, 6);
   const int n = size(args, 6);
   double f = 0.0;
   for (int k = 0; k < n; ++k) {
     const double r = radius[k];
     const double s2 = S[k] * S[k];
-    const double ang = angle[k] + kEps;
+    angle[k] += kEps;
+    const double ang = angle[k];
     double i = axis[3 * k] + kEps, j = axis[3 * k + 1] + kEps, kk = axis[3 * k + 2] + kEps;
     double len = std::sqrt(i * i + j * j + kk * kk);
     if (len < kEps) len = kEps;
@@ -196,15 +197,15 @@ double conv_arc(const ArrayRef* args, int, CallContext&) {
     double local[3];
     rotate_about_axis(i, j, kk, c, sn, rel, local);
 
-    double th_deg = theta[k] > 360.0 ? 360.0 : theta[k];
-    if (th_deg > 180.0) {
-      const double rest = (th_deg - 180.0) * rd;
-      th_deg = 180.0;
+    if (theta[k] > 360.0) theta[k] = 360.0;
+    if (theta[k] > 180.0) {
+      const double rest = (theta[k] - 180.0) * rd;
+      theta[k] = 180.0;
       double turned[3];
       rotate_about_axis(0.0, 0.0, 1.0, std::cos(rd * -180.0), std::sin(rd * -180.0), local, turned);
       f += arc_integral(r, s2, rest, turned[0], turned[1], turned[2]);
     }
-    f += arc_integral(r, s2, th_deg * rd, local[0], local[1], local[2]);
+    f += arc_integral(r, s2, theta[k] * rd, local[0], local[1], local[2]);
   }
   return finite_or(f, 0.0) - scalar(args, 7);
 }

@@ -3,9 +3,11 @@
 //
 // A library function is called once per point with its arguments laid out contiguously: a
 // scalar argument is an ArrayRef of size 1, an array argument points at that point's copy of
-// the array. Functions that the original library documents as modifying an argument in place
-// (the transformations hfShift3D, hfRotate3DX, ..., and the attribute setters hfA_*) declare
-// that parameter ParamKind::ArrayInOut; the evaluator copies it back after the call.
+// the array. Every array the original library modifies in place declares its parameter
+// ParamKind::ArrayInOut, and the evaluator copies it back after the call: the transformations
+// (hfShift3D, hfRotate3DX, ...), the attribute setters hfA_*, and the arrays the original
+// changes as a side effect (hfConvArc's theta and angle, the colour table of hfA_Circles and
+// hfA_Crackles).
 //
 // A function may also offer a batch entry point (BatchFn), which the evaluator calls once for a
 // whole batch of points instead of once per point: arguments that are the same for every point
@@ -29,7 +31,7 @@ class NoiseTables;  // lib/noise.h
 enum class ParamKind : std::uint8_t {
   Scalar,      // a real value
   Array,       // an array read by the function
-  ArrayInOut,  // an array the function modifies in place (transformations, attribute setters)
+  ArrayInOut,  // an array the function modifies in place (transformations, setters, side effects)
 };
 
 struct Param {

@@ -27,13 +27,15 @@ inline double saturate(double v, CallContext& ctx) {
   return v > 0 ? DBL_MAX : -DBL_MAX;
 }
 
-template <Fn F, int InOut = -1>
+inline void saturate_array(const ArrayRef& a, CallContext& ctx) {
+  for (int i = 0; i < a.size; ++i) a.data[i] = saturate(a.data[i], ctx);
+}
+
+// InOut lists the indices of the function's in/out arrays.
+template <Fn F, int... InOut>
 double guarded(const ArrayRef* args, int nargs, CallContext& ctx) {
   const double v = saturate(F(args, nargs, ctx), ctx);
-  if constexpr (InOut >= 0) {
-    double* a = args[InOut].data;
-    for (int i = 0; i < args[InOut].size; ++i) a[i] = saturate(a[i], ctx);
-  }
+  (saturate_array(args[InOut], ctx), ...);
   return v;
 }
 
@@ -214,7 +216,8 @@ std::vector<Function> make_table() {
       {"hfconvline", {A3, A3, A3, A, R}, guarded<fn::conv_line>, check::conv_line,
        guarded_batch<fn::conv_line_batch>},
       {"hfconvliner", {A3, A3, A3, R}, guarded<fn::conv_line_r>, check::conv_line_r},
-      {"hfconvarc", {A3, A3, A, A, A3, A, A, R}, guarded<fn::conv_arc>, check::conv_arc},
+      // theta is clamped and angle incremented in place, as in the original.
+      {"hfconvarc", {A3, A3, A, IO, A3, IO, A, R}, guarded<fn::conv_arc, 3, 5>, check::conv_arc},
       {"hfconvtriangle", {A3, A3, A, R}, guarded<fn::conv_triangle>, check::conv_triangle},
       {"hfconvcurve", {A3, A3, A, R}, guarded<fn::conv_curve>, check::conv_curve,
        guarded_batch<fn::conv_curve_batch>},
@@ -238,8 +241,9 @@ std::vector<Function> make_table() {
       {"hfa_wave", {R, R, R, R}, guarded<a_wave>},
       {"hfa_checkerboard", {A3, A3, A3, IO, A, A}, guarded<a_checker_board, 3>, check::checker_board},
       {"hfa_union", {R, R, IO, A, A, R}, guarded<fn::a_union, 2>, check::a_union},
-      {"hfa_crackles", {A3, IO, R, A, A}, guarded<a_crackles, 1>, check::crackles},
-      {"hfa_circles", {A3, IO, A, A}, guarded<a_circles, 1>, check::circles},
+      // colors is in/out too: the original writes 1.1 into it (attributes.cpp).
+      {"hfa_crackles", {A3, IO, R, IO, A}, guarded<a_crackles, 1, 3>, check::crackles},
+      {"hfa_circles", {A3, IO, IO, A}, guarded<a_circles, 1, 2>, check::circles},
       {"hfa_noiseg", {A3, R, R}, guarded<a_noise_g>},
       {"hfa_noisep", {A3}, guarded<a_noise_p>},
       {"hfa_turbulence", {A3, R}, guarded<a_turbulence>, nullptr, guarded_batch<a_turbulence_batch>},

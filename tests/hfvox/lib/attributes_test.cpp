@@ -64,7 +64,7 @@ TEST(CheckerBoard, AlternatesBlockAndGapAttributes) {
   EXPECT_EQ(colour({-0.6, 0.5, 0.5}), (std::vector<double>{1, 1, 1}));
 }
 
-TEST(LookUpTable, PicksTheRowOfTheIntervalAndClampsAtTheEnds) {
+TEST(LookUpTable, PicksTheRowOfTheIntervalAndTheLastRowOutsideTheEntries) {
   const std::vector<double> map = {0, 0, 1, 1, 2, 2}, entries = {0.0, 0.5, 1.0};
   auto row = [&](const char* name, double t) {
     Call c(name);
@@ -72,11 +72,16 @@ TEST(LookUpTable, PicksTheRowOfTheIntervalAndClampsAtTheEnds) {
     c.run();
     return c.arg(1);
   };
-  EXPECT_EQ(row("hfa_lookuptable", -1), (std::vector<double>{0, 0}));
+  EXPECT_EQ(row("hfa_lookuptable", 0.0), (std::vector<double>{0, 0}));
   EXPECT_EQ(row("hfa_lookuptable", 0.7), (std::vector<double>{1, 1}));
   EXPECT_EQ(row("hfa_lookuptable", 1.5), (std::vector<double>{2, 2}));
   EXPECT_EQ(row("hfa_smoothlookuptable", 0.75), (std::vector<double>{1.5, 1.5}));
   EXPECT_EQ(row("hfa_smoothlookuptable", 0.25), (std::vector<double>{0.5, 0.5}));
+  // Below the first entry the original copies the first row and then overwrites it with the
+  // last, as for any t in no interval.
+  EXPECT_EQ(row("hfa_lookuptable", -1), (std::vector<double>{2, 2}));
+  EXPECT_EQ(row("hfa_smoothlookuptable", -1), (std::vector<double>{2, 2}));
+  EXPECT_EQ(row("hfa_lookuptable", std::nextafter(0.0, -1.0)), (std::vector<double>{2, 2}));
 }
 
 TEST(Lerp, InterpolatesClampsAndReturnsTheParameter) {
@@ -183,14 +188,39 @@ TEST(Circles, PickTheRowOfTheFractionalRadius) {
   EXPECT_EQ(d.arg(1), (std::vector<double>{20}));
 }
 
-TEST(Crackles, WritesOneOfTheTablesRows) {
+TEST(Circles, SetColorsAtTheLengthOfProbTo1Point1BeforeTheLookUp) {
+  // Rows of 2 for the intervals [0, 0.5) and [0.5, 1): colors[3] (0-based, len(prob) = 3) is
+  // the second row's second value, so the row read at |x| mod 1 = 0.75 ends in 1.1.
+  Call c("hfa_circles");
+  c.array({0, 0, 3.75}).array({-1, -1}).array({10, 20, 30, 40, 50}).array({0, 0.5, 1.0});
+  c.run();
+  EXPECT_EQ(c.arg(1), (std::vector<double>{30, 1.1}));
+  EXPECT_EQ(c.arg(2), (std::vector<double>{10, 20, 30, 1.1, 50})) << "the caller's colors keep the 1.1";
+}
+
+TEST(Circles, WriteNothingIntoColorsWhenTheLengthOfProbIsPastItsEnd) {
+  // The original writes out of bounds there.
+  Call c("hfa_circles");
+  c.array({0, 2.25, 0}).array({-1}).array({10, 20, 30}).array({0, 0.5, 1.0});
+  c.run();
+  EXPECT_EQ(c.arg(2), (std::vector<double>{10, 20, 30}));
+  EXPECT_EQ(c.arg(1), (std::vector<double>{10}));
+}
+
+TEST(Crackles, SetColorsAtTheLengthOfProbTo1Point1ThenWriteOneOfTheTablesRows) {
+  // colors[3] (len(prob) = 3) is the second row's second value.
   for (double x : {0.1, 1.3, -2.7, 5.5}) {
     Call c("hfa_crackles");
     c.array({x, 0.4 * x, 1.0}).array({-1, -1}).scalar(1.7).array({1, 1, 2, 2}).array({0.0, 0.5, 1.0});
     c.run();
+    EXPECT_EQ(c.arg(3), (std::vector<double>{1, 1, 2, 1.1})) << x;
     const auto& out = c.arg(1);
-    EXPECT_TRUE(out == (std::vector<double>{1, 1}) || out == (std::vector<double>{2, 2})) << x;
+    EXPECT_TRUE(out == (std::vector<double>{1, 1}) || out == (std::vector<double>{2, 1.1})) << x;
   }
+  Call past("hfa_crackles");
+  past.array({0.1, 0.2, 0.3}).array({-1}).scalar(1.7).array({1, 2, 3}).array({0.0, 0.5, 1.0});
+  past.run();
+  EXPECT_EQ(past.arg(3), (std::vector<double>{1, 2, 3})) << "index past the end: nothing written";
 }
 
 }  // namespace

@@ -346,6 +346,31 @@ TEST(ConvArc, IsFiniteInThePlaneWhereTheOriginalDividesByZero) {
   EXPECT_NEAR(at, right, 1e-6);
 }
 
+TEST(ConvArc, WritesTheClampedThetaAndTheIncrementedAngleBack) {
+  // As the original: theta over 180 (and over 360) comes back as 180, every angle gains EPS;
+  // entries past the number of arcs (len(S)) are untouched.
+  Call c("hfconvarc");
+  c.array({0.4, 1.2, -0.3}).array({0, 0, 0, 1, 0, 0}).array({1.0, 0.5}).array({270, 400, 90})
+      .array({0, 0, 1, 0, 1, 0}).array({0, 30, 5}).array({1.2, 2}).scalar(0);
+  c.run();
+  EXPECT_EQ(c.arg(3), (std::vector<double>{180, 180, 90}));
+  EXPECT_EQ(c.arg(5), (std::vector<double>{0 + 1e-6, 30 + 1e-6, 5}));
+  // A second call sees the changed arrays: the arcs are turned by EPS more, and the parts over
+  // 180 degrees are gone.
+  const std::vector<double> x = {0.4, 1.2, -0.3};
+  auto arc = [&](std::vector<double> theta, std::vector<double> angle) {
+    return Call("hfconvarc").array(x).array({0, 0, 0}).array({1.0}).array(std::move(theta)).array({0, 0, 1})
+        .array(std::move(angle)).array({1.2}).scalar(0).run();
+  };
+  Call twice("hfconvarc");
+  twice.array(x).array({0, 0, 0}).array({1.0}).array({270}).array({0, 0, 1}).array({0}).array({1.2}).scalar(0);
+  const double first = twice.run();
+  const double second = twice.run();
+  EXPECT_EQ(twice.arg(5), (std::vector<double>{2e-6}));
+  EXPECT_EQ(second, arc({180}, {1e-6}));
+  EXPECT_GT(std::fabs(first - second), 1e-3 * std::fabs(first)) << "the second call lost the 90 degrees over 180";
+}
+
 long double reference_triangle(const Vec3& a, const Vec3& b, const Vec3& c, long double s, const Vec3& x) {
   // Integrate over the triangle a + u (b - a) + v (c - a), u, v >= 0, u + v <= 1.
   const Vec3 e1 = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2 = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};

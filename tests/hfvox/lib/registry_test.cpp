@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "lib/library.h"
 
@@ -73,30 +75,37 @@ TEST(Registry, ParameterKindsAreSane) {
   }
 }
 
-TEST(Registry, TransformationsAndSettersDeclareTheirModifiedArrayInOut) {
+TEST(Registry, EveryArrayTheOriginalWritesIsDeclaredInOut) {
+  // The transformations' xt, the setters' output, and the arrays the original changes although
+  // its documentation only reads them: hfConvArc's theta and angle, the colour table of
+  // hfA_Crackles and hfA_Circles.
   const struct {
     const char* name;
-    int index;
-  } in_out[] = {{"hfscale3d", 0},       {"hfshift3d", 0},        {"hfrotate3dx", 0},
-                {"hfrotate3dy", 0},     {"hfrotate3dz", 0},      {"hftwistx", 0},
-                {"hftwisty", 0},        {"hftwistz", 0},         {"hfstretch3d", 0},
-                {"hftaperx", 0},        {"hftapery", 0},         {"hftaperz", 0},
-                {"hfspacemapcubic", 0}, {"hfspacemapexp", 0},    {"hfa_checkerboard", 3},
-                {"hfa_union", 2},       {"hfa_crackles", 1},     {"hfa_circles", 1},
-                {"hfa_setcolor", 1},    {"hfa_setattributes", 1}, {"hfa_lerp", 0},
-                {"hfa_cerp", 0},        {"hfa_lookuptable", 1},  {"hfa_smoothlookuptable", 1},
-                {"hfa_spline", 0},      {"hfa_rgbtohsv", 1},     {"hfa_hsvtorgb", 1}};
-  int count = 0;
+    std::vector<int> indices;
+  } in_out[] = {{"hfscale3d", {0}},       {"hfshift3d", {0}},          {"hfrotate3dx", {0}},
+                {"hfrotate3dy", {0}},     {"hfrotate3dz", {0}},        {"hftwistx", {0}},
+                {"hftwisty", {0}},        {"hftwistz", {0}},           {"hfstretch3d", {0}},
+                {"hftaperx", {0}},        {"hftapery", {0}},           {"hftaperz", {0}},
+                {"hfspacemapcubic", {0}}, {"hfspacemapexp", {0}},      {"hfconvarc", {3, 5}},
+                {"hfa_checkerboard", {3}}, {"hfa_union", {2}},         {"hfa_crackles", {1, 3}},
+                {"hfa_circles", {1, 2}},  {"hfa_setcolor", {1}},       {"hfa_setattributes", {1}},
+                {"hfa_lerp", {0}},        {"hfa_cerp", {0}},           {"hfa_lookuptable", {1}},
+                {"hfa_smoothlookuptable", {1}}, {"hfa_spline", {0}},   {"hfa_rgbtohsv", {1}},
+                {"hfa_hsvtorgb", {1}}};
+  int declared = 0, count = 0;
   for (const auto& e : in_out) {
     const Function* f = find_function(e.name);
     ASSERT_NE(f, nullptr) << e.name;
     for (int i = 0; i < static_cast<int>(f->params.size()); ++i) {
-      EXPECT_EQ(f->params[i].kind == ParamKind::ArrayInOut, i == e.index) << e.name << " parameter " << i;
+      const bool listed = std::find(e.indices.begin(), e.indices.end(), i) != e.indices.end();
+      EXPECT_EQ(f->params[i].kind == ParamKind::ArrayInOut, listed) << e.name << " parameter " << i;
     }
+    declared += static_cast<int>(e.indices.size());
+    EXPECT_EQ(f->batch, nullptr) << e.name << ": a batch entry point would skip the write-back";
   }
   for (const Function& f : all_functions())
     for (const Param& p : f.params) count += p.kind == ParamKind::ArrayInOut;
-  EXPECT_EQ(count, static_cast<int>(std::size(in_out))) << "no other function modifies an argument";
+  EXPECT_EQ(count, declared) << "no other function modifies an argument";
 }
 
 TEST(Registry, TheSteamModelsCallsHaveTheThesisSignatures) {
