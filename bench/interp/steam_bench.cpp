@@ -54,22 +54,30 @@ const hfvox::Model& steam_model() {
   return m;
 }
 
-// z-slices [z0, z1) of the grid through the interpreter; returns a checksum.
+// z-slices [z0, z1) of the grid through the interpreter; returns a checksum. Each call
+// evaluates whole x rows, about 4096 points, as hfvox voxelize does (volume/voxelizer.cpp):
+// a call's coordinates and results then stay in the core's own cache.
 double interpret_slices(int n, int z0, int z1) {
   auto ev = steam_model().make_evaluator();
-  const int plane = n * n;
-  std::vector<double> coords(3 * static_cast<size_t>(plane)), out(plane);
-  std::vector<std::uint32_t> err(plane);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      coords[j * n + i] = coord(i, n);
-      coords[plane + j * n + i] = coord(j, n);
-    }
+  const int rows = std::max(1, std::min(n, 4096 / n));
+  const int cap = rows * n;
+  std::vector<double> coords(3 * static_cast<size_t>(cap)), out(cap);
+  std::vector<std::uint32_t> err(cap);
+  std::vector<double> xs(n);
+  for (int i = 0; i < n; ++i) xs[i] = coord(i, n);
   double sum = 0;
   for (int k = z0; k < z1; ++k) {
-    std::fill(coords.begin() + 2 * plane, coords.end(), coord(k, n));
-    ev->evaluate(coords.data(), plane, out.data(), err.data());
-    for (double v : out) sum += v;
+    for (int j0 = 0; j0 < n; j0 += rows) {
+      const int j1 = std::min(n, j0 + rows);
+      const int m = (j1 - j0) * n;  // points of this call
+      for (int j = j0; j < j1; ++j) {
+        std::copy(xs.begin(), xs.end(), coords.begin() + (j - j0) * n);
+        std::fill_n(coords.begin() + m + (j - j0) * n, n, coord(j, n));
+      }
+      std::fill_n(coords.begin() + 2 * m, m, coord(k, n));
+      ev->evaluate(coords.data(), m, out.data(), err.data());
+      for (int p = 0; p < m; ++p) sum += out[p];
+    }
   }
   return sum;
 }
