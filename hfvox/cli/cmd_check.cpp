@@ -46,18 +46,22 @@ int run_check(const std::vector<std::string>& args) {
   if (path.empty()) throw UsageError("no model file given");
   std::string source = read_file(path);
   std::vector<ObjectInfo> objects = list_objects(source, path);
-  std::printf("%s: %zu object%s\n", path.c_str(), objects.size(), objects.size() == 1 ? "" : "s");
+  // Every object compiles before anything is printed: a file with an error lists nothing.
+  std::vector<TapeStats> stats;
   for (const ObjectInfo& o : objects) {
     CompileOptions each = opt;
     each.object = o.name;
     each.params.resize(std::min<size_t>(each.params.size(), static_cast<size_t>(o.a_dim)));
     for (int i = 1; i <= o.s_dim; ++i) each.outputs.s.push_back(i);
-    Model m = Model::compile(source, path, each);
-    TapeStats st = m.stats();
+    stats.push_back(Model::compile(source, path, each).stats());
+  }
+  std::printf("%s: %zu object%s\n", path.c_str(), objects.size(), objects.size() == 1 ? "" : "s");
+  for (std::size_t k = 0; k < objects.size(); ++k) {
+    const ObjectInfo& o = objects[k];
     std::printf("  %-16s x[%d] a[%d]", o.name.c_str(), o.x_dim, o.a_dim);
     if (o.s_dim) std::printf(" s[%d]", o.s_dim);
     else std::printf("     ");
-    std::printf("   %d instructions, %d library calls\n", st.instructions, st.library_calls);
+    std::printf("   %d instructions, %d library calls\n", stats[k].instructions, stats[k].library_calls);
   }
   // The object eval and voxelize use without --object: my_model, else the only one.
   std::string chosen_name = opt.object;
