@@ -39,11 +39,9 @@ int run_check(const std::vector<std::string>& args) {
       continue;
     }
     if (model_option(a, r, opt)) continue;
-    if (a.rfind("--", 0) == 0) throw UsageError("unknown option '" + a + "'");
-    if (!path.empty()) throw UsageError("more than one model file given");
-    path = a;
+    take_model_path(a, path);
   }
-  if (path.empty()) throw UsageError("no model file given");
+  require_model_path(path);
   std::string source = read_file(path);
   std::vector<ObjectInfo> objects = list_objects(source, path);
   // Every object compiles before anything is printed: a file with an error lists nothing.

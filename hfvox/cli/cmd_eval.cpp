@@ -37,11 +37,9 @@ int run_eval(const std::vector<std::string>& args) {
       return 0;
     }
     if (model_option(a, r, opt)) continue;
-    if (a.rfind("--", 0) == 0) throw UsageError("unknown option '" + a + "'");
-    if (!path.empty()) throw UsageError("more than one model file given ('" + path + "', '" + a + "')");
-    path = a;
+    take_model_path(a, path);
   }
-  if (path.empty()) throw UsageError("no model file given");
+  require_model_path(path);
   std::string source = read_file(path);
   // Find the object's s dimension first: eval prints all of its attributes.
   Model probe = Model::compile(source, path, opt);

@@ -63,15 +63,11 @@ int run_slice(const std::vector<std::string>& args) {
       }
     } else if (a == "--voxel-centred" || a == "--voxel-centered") {
       voxel_centred = true;
-    } else if (a.rfind("-", 0) == 0 && a.size() > 1) {
-      throw UsageError("unknown option '" + a + "'");
-    } else if (!model_path.empty()) {
-      throw UsageError("more than one model file given ('" + model_path + "', '" + a + "')");
     } else {
-      model_path = a;
+      take_model_path(a, model_path);
     }
   }
-  if (model_path.empty()) throw UsageError("no model file given");
+  require_model_path(model_path);
   if (prefix.empty()) throw UsageError("no file name prefix given (-bmp PREFIX)");
   if (nslice == 0) throw UsageError("no slice count given (-nslice NZ)");
   if (width == 0) throw UsageError("no image size given (-w W)");

@@ -58,11 +58,9 @@ int run_tape(const std::vector<std::string>& args) {
       continue;
     }
     if (model_option(a, r, opt)) continue;
-    if (a.rfind("--", 0) == 0) throw UsageError("unknown option '" + a + "'");
-    if (!path.empty()) throw UsageError("more than one model file given");
-    path = a;
+    take_model_path(a, path);
   }
-  if (path.empty()) throw UsageError("no model file given");
+  require_model_path(path);
   std::string source = read_file(path);
   if (!have_outputs) {
     Model probe = Model::compile(source, path, opt);

@@ -79,15 +79,11 @@ int run_voxelize(const std::vector<std::string>& args) {
       t0 = v[0];
       t1 = v[1];
       time_range_given = true;
-    } else if (a.rfind("-", 0) == 0 && a.size() > 1) {
-      throw UsageError("unknown option '" + a + "'");
-    } else if (!model_path.empty()) {
-      throw UsageError("more than one model file given ('" + model_path + "', '" + a + "')");
     } else {
-      model_path = a;
+      take_model_path(a, model_path);
     }
   }
-  if (model_path.empty()) throw UsageError("no model file given");
+  require_model_path(model_path);
   if (out_path.empty()) throw UsageError("no output file given (-o OUT.df3)");
   if (res_text.empty()) throw UsageError("no resolution given (--res N or --res NX,NY,NZ)");
   if (bbox_text.empty()) throw UsageError("no box given (--bbox x0,y0,z0,x1,y1,z1)");

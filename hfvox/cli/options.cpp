@@ -43,6 +43,16 @@ std::vector<double> parse_double_list(const std::string& text, const std::string
   return out;
 }
 
+void take_model_path(const std::string& arg, std::string& path) {
+  if (arg.size() > 1 && arg[0] == '-') throw UsageError("unknown option '" + arg + "'");
+  if (!path.empty()) throw UsageError("more than one model file given ('" + path + "', '" + arg + "')");
+  path = arg;
+}
+
+void require_model_path(const std::string& path) {
+  if (path.empty()) throw UsageError("no model file given");
+}
+
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open the file");

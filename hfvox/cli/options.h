@@ -35,6 +35,12 @@ double parse_double(const std::string& text, const std::string& what);
 std::int64_t parse_int(const std::string& text, const std::string& what, std::int64_t lo, std::int64_t hi);
 std::vector<double> parse_double_list(const std::string& text, const std::string& what);
 
+// The positional argument `arg` of a command that takes one model file: an option it does not
+// know ("-..." or "--...") or a second file is a UsageError, else `arg` becomes `path`.
+void take_model_path(const std::string& arg, std::string& path);
+// After the arguments: a UsageError when no model file was given.
+void require_model_path(const std::string& path);
+
 // Reads a whole file; throws std::runtime_error naming the file when it cannot.
 std::string read_file(const std::string& path);
 
