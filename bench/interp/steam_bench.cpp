@@ -14,42 +14,29 @@
 #include <ctime>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "common/steam_bench_setup.h"
 #include "hfvox/hfvox.h"
 #include "lib/library.h"
 #include "lib/noise.h"
 
 namespace {
 
-int grid() {
-  const char* g = std::getenv("HFVOX_BENCH_GRID");
-  int n = g ? std::atoi(g) : 200;
-  return n >= 2 ? n : 200;
-}
+int grid() { return bench::steam_grid_size(); }
 
 double coord(int i, int n) { return -8.0 + 16.0 * i / (n - 1); }
 
-std::string steam_source() {
-  std::ifstream in(HFVOX_MODELS_DIR "/steam.hf");
-  if (!in) throw std::runtime_error(HFVOX_MODELS_DIR "/steam.hf: cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 const hfvox::Model& steam_model() {
   static const hfvox::Model m = [] {
-    hfvox::CompileOptions opt;
-    opt.outputs.f = false;
-    opt.outputs.s = {1};
-    return hfvox::Model::compile(steam_source(), "steam.hf", opt);
+    hfvox::Outputs s1;
+    s1.f = false;
+    s1.s = {1};
+    return bench::compile_steam(s1);
   }();
   return m;
 }

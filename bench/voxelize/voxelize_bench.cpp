@@ -15,14 +15,13 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "common/steam_bench_setup.h"
 #include "hfvox/hfvox.h"
 #include "npr/df3.h"
 #include "volume/volume_format.h"
@@ -32,11 +31,7 @@ namespace {
 
 using namespace hfvox;
 
-int grid_size() {
-  const char* g = std::getenv("HFVOX_BENCH_GRID");
-  const int n = g ? std::atoi(g) : 200;
-  return n >= 2 ? n : 200;
-}
+int grid_size() { return bench::steam_grid_size(); }
 
 volume::SampleGrid steam_grid() {
   volume::SampleGrid g;
@@ -51,19 +46,11 @@ volume::SampleGrid steam_grid() {
 const volume::SampledQuantity kQuantity = volume::SampledQuantity::attr(1);
 
 const Model& steam() {
-  static const Model m = [] {
-    std::ifstream in(HFVOX_MODELS_DIR "/steam.hf");
-    if (!in) throw std::runtime_error(HFVOX_MODELS_DIR "/steam.hf: cannot open");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    CompileOptions o;
-    o.outputs = kQuantity.outputs();
-    return Model::compile(ss.str(), "steam.hf", o);
-  }();
+  static const Model m = bench::compile_steam(kQuantity.outputs());
   return m;
 }
 
-// z slices [z0, z1), whole planes per call, as the interpreter's own benchmark does.
+// z slices [z0, z1), one whole plane per call.
 double evaluate_slices(const volume::SampleGrid& g, int z0, int z1) {
   auto ev = steam().make_evaluator();
   const int nx = g.res[0], ny = g.res[1], plane = nx * ny;
