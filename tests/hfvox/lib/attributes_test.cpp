@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "call.h"
 
@@ -151,6 +152,28 @@ TEST(Spline, PassesThroughTheInnerKnotsAndClampsOutside) {
   // i = 1 + 2 t, so t = 0.25 gives 1.5^2 and t = 0.8 gives 2.6^2.
   EXPECT_NEAR(at(0.25), 2.25, 1e-14);
   EXPECT_NEAR(at(0.8), 2.6 * 2.6, 1e-13);
+}
+
+// Found by fuzz_evaluate (fuzz/regressions/fuzz_evaluate/spline_at_a_nan_position): with an
+// infinite bound the position is inf / inf, which must not reach the span's int conversion.
+TEST(Spline, APositionThatIsNotANumberIsAModelErrorAndGivesTheFirstKnot) {
+  const double inf = std::numeric_limits<double>::infinity();
+  Call c("hfa_spline");
+  c.array({-1}).array({3, 1, 4, 9, 16}).scalar(inf).scalar(0).scalar(inf);
+  EXPECT_EQ(c.run(), 1.0);
+  EXPECT_EQ(c.error_kind(), ErrorKind::Model);
+  EXPECT_EQ(c.arg(0)[0], 3.0);
+  Call nan_x("hfa_spline");
+  nan_x.array({-1}).array({3, 1, 4, 9, 16}).scalar(std::nan("")).scalar(0).scalar(1);
+  nan_x.run();
+  EXPECT_TRUE(nan_x.raised());
+}
+
+TEST(Union, AnOperationCodeThatIsNotANumberCombinesNothing) {
+  Call c("hfa_union");
+  c.scalar(1).scalar(1).array({9, 9}).array({1, 2}).array({3, 0}).scalar(std::nan(""));
+  c.run();
+  EXPECT_EQ(c.arg(2), (std::vector<double>{9, 9}));
 }
 
 TEST(HsvRgb, ConvertPrimaryColoursBothWays) {
