@@ -16,13 +16,13 @@ hfvox_cli_test(AnUnknownEvalOptionIsRefused
   "-DCMD=$<TARGET_FILE:hfvox>|eval|${CLI_DIR}/ball.hf|--bogus" -DRC=2 "-DERR=unknown option '--bogus'")
 # Every command that takes one model file reads its positional arguments the same way.
 foreach(cmd check eval tape)
-  hfvox_cli_test(A${cmd}WithTwoModelFilesNamesBoth
+  hfvox_cli_test(TwoModelFilesGivenTo_${cmd}_AreBothNamed
     "-DCMD=$<TARGET_FILE:hfvox>|${cmd}|${CLI_DIR}/ball.hf|${CLI_DIR}/bad.hf" -DRC=2
     "-DERR=more than one model file given [(]'[^']*ball.hf', '[^']*bad.hf'[)]")
-  hfvox_cli_test(A${cmd}WithASingleDashOptionItDoesNotKnowRefusesIt
+  hfvox_cli_test(AnUnknownSingleDashOptionOf_${cmd}_IsRefused
     "-DCMD=$<TARGET_FILE:hfvox>|${cmd}|-x|${CLI_DIR}/ball.hf" -DRC=2 "-DERR=unknown option '-x'")
 endforeach()
-hfvox_cli_test(AvoxelizeWithTwoModelFilesNamesBoth
+hfvox_cli_test(TwoModelFilesGivenTo_voxelize_AreRefused
   "-DCMD=$<TARGET_FILE:hfvox>|voxelize|${CLI_DIR}/ball.hf|${CLI_DIR}/bad.hf|-o|${CMAKE_CURRENT_BINARY_DIR}/two.df3|--res|4"
   -DRC=2 "-DERR=more than one model file given")
 hfvox_cli_test(EvalPrintsFThenEveryAttributePerPoint
