@@ -27,8 +27,6 @@
 
 namespace {
 
-int grid() { return bench::steam_grid_size(); }
-
 double coord(int i, int n) { return -8.0 + 16.0 * i / (n - 1); }
 
 const hfvox::Model& steam_model() {
@@ -129,7 +127,7 @@ double process_cpu_seconds() {
 
 template <double (*Slices)(int, int, int)>
 void run(benchmark::State& state) {
-  const int n = grid();
+  const int n = bench::steam_grid_size();
   const int threads = static_cast<int>(state.range(0));
   double sum = 0;
   double cpu0 = process_cpu_seconds();
@@ -187,7 +185,7 @@ int main(int argc, char** argv) {
   double i2 = get("BM_SteamInterpreter/2/iterations:1/real_time");
   double h1 = get("BM_SteamHandWritten/1/iterations:1/real_time");
   double h2 = get("BM_SteamHandWritten/2/iterations:1/real_time");
-  std::printf("\nsteam.hf, %d^3 grid:\n", grid());
+  std::printf("\nsteam.hf, %d^3 grid:\n", bench::steam_grid_size());
   // CPU time beside the wall-clock time of one thread: on a machine that other processes load,
   // the wall-clock time includes the time the thread waited for a core.
   const double ci1 = rep.cpu["BM_SteamInterpreter/1/iterations:1/real_time"];

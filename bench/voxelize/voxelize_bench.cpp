@@ -31,13 +31,11 @@ namespace {
 
 using namespace hfvox;
 
-int grid_size() { return bench::steam_grid_size(); }
-
 volume::SampleGrid steam_grid() {
   volume::SampleGrid g;
   g.box.lo = {-8, -8, -8};
   g.box.hi = {8, 8, 8};
-  const int n = grid_size();
+  const int n = bench::steam_grid_size();
   g.res = {n, n, n};
   g.centring = volume::centring(volume::VolumeFormat::Df3_8);
   return g;
@@ -153,7 +151,7 @@ int main(int argc, char** argv) {
     auto it = rep.ns.find(name + "/iterations:3/real_time");
     return it == rep.ns.end() ? 0.0 : it->second;
   };
-  std::printf("\nsteam.hf, %d^3 grid over [-8,8]^3 (s[1] where f >= 0), ns per voxel:\n", grid_size());
+  std::printf("\nsteam.hf, %d^3 grid over [-8,8]^3 (s[1] where f >= 0), ns per voxel:\n", bench::steam_grid_size());
   for (int t : {1, 2}) {
     const std::string a = "/" + std::to_string(t);
     const double pure = get("BM_PureEvaluation" + a), vox = get("BM_Voxelize" + a);
@@ -162,9 +160,10 @@ int main(int argc, char** argv) {
                   t, t > 1 ? "s" : " ", pure, vox, vox / pure);
   }
   const double pure2 = get("BM_PureEvaluation/2"), write2 = get("BM_VoxelizeAndWrite/2");
+  const double n = bench::steam_grid_size();
   if (pure2 > 0 && write2 > 0)
     std::printf("  2 threads, with the DF3 written: %6.1f ns per voxel -> / pure = %.3f; %.3f s per volume\n", write2,
-                write2 / pure2, write2 * 1e-9 * double(grid_size()) * grid_size() * grid_size());
+                write2 / pure2, write2 * 1e-9 * n * n * n);
   benchmark::Shutdown();
   return 0;
 }

@@ -71,8 +71,8 @@ double a_union(const ArrayRef* args, int, CallContext&) {
   double* out = array_inout(args, 2);
   const double* c1 = array(args, 3);
   const double* c2 = array(args, 4);
-  const double op_value = scalar(args, 5);
-  const int op = std::isnan(op_value) ? -1 : static_cast<int>(std::trunc(std::clamp(op_value, -1e9, 1e9)));
+  // Any code outside 0..4 (also inf and NaN, as -1) combines nothing.
+  const int op = static_cast<int>(std::trunc(std::clamp(finite_or(scalar(args, 5), -1.0), -1e9, 1e9)));
   const int n = size(args, 2);
   const double u = r_union(f1, f2);
   if (u > -kEps) {
@@ -309,12 +309,11 @@ double a_spline(const ArrayRef* args, int, CallContext& ctx) {
     return 1.0;
   }
   double t = (scalar(args, 2) - xmin) / (xmax - xmin);
-  if (std::isnan(t)) {  // e.g. an infinite xmin or xmax: no span to pick
+  // A position that is not a number (e.g. an infinite xmin or xmax) has no span: a model
+  // error, and the first knot as below the range.
+  if (std::isnan(t))
     ctx.raise(ErrorKind::Model, "hfA_Spline: the position (x - xmin) / (xmax - xmin) is not a number");
-    copy(s, knot, n);
-    return 1.0;
-  }
-  if (t < 0.0) {
+  if (!(t >= 0.0)) {
     copy(s, knot, n);
     return 1.0;
   }
