@@ -4,7 +4,7 @@
 #include <cstddef>
 
 #include "axis_grid.h"
-#include "catmull_rom.h"
+#include "stencil_weights.h"
 
 namespace npr {
 
@@ -121,29 +121,13 @@ double lookupExtendedDensity(const Volume& v, Interpolation mode, const Vec3& p)
     const double u = q[a] * double(ns[a]) - g.shift;
     long c = long(std::floor(u));
     if (c > g.cmax) c = g.cmax;  // p*n rounding up to n for p < 1
-    const double f = u - double(c);
     for (int i = 0; i < m; ++i) idx[a][i] = g.sample(c, detail::stencilOffset(mode, i));
-    if (mode == Interpolation::Nearest) {
-      w[a][0] = 1.0;
-    } else if (mode == Interpolation::Trilinear) {
-      w[a][0] = 1.0 - f;
-      w[a][1] = f;
-    } else {
-      detail::catmullRomWeights(f, w[a]);
-    }
+    detail::stencilWeights(mode, u - double(c), w[a]);
   }
   const std::size_t sx = std::size_t(ns[0]), sy = std::size_t(ns[1]);
-  double density = 0.0;
-  for (int k = 0; k < m; ++k) {
-    double plane = 0.0;
-    for (int j = 0; j < m; ++j) {
-      double row = 0.0;
-      const std::size_t base = (idx[2][k] * sy + idx[1][j]) * sx;
-      for (int i = 0; i < m; ++i) row += w[0][i] * v.density(base + idx[0][i]);
-      plane += w[1][j] * row;
-    }
-    density += w[2][k] * plane;
-  }
+  const double density = detail::stencilSum(m, w, [&](int i, int j, int k) {
+    return v.density((idx[2][k] * sy + idx[1][j]) * sx + idx[0][i]);
+  });
   return density < 0.0 ? 0.0 : density;
 }
 
