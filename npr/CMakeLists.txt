@@ -5,5 +5,5 @@ file(GLOB NPR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(npr STATIC ${NPR_SOURCES})
 target_include_directories(npr PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(npr PRIVATE glm::glm)
+target_link_libraries(npr PRIVATE glm::glm OpenVDB::openvdb)
 target_compile_options(npr PRIVATE -Wall -Wextra)

@@ -1,0 +1,295 @@
+// Threshold crossings in an OpenVDB float grid (vdb_crossing_finder.h): cell_search.h's exact
+// search over the grid's cells in index space, with a bound pyramid built from the tree's leaf
+// nodes and tiles.
+//
+// Index space and cells: voxel i's centre is at x = i. A cell coordinate u = x - shift, with
+// shift = -1/2 for nearest (cell c = floor(x + 1/2) is voxel c) and 0 for trilinear and tricubic
+// (cell c runs from centre c to centre c + 1); cell c reads samples c + stencil offset (axis_grid.h)
+// and every sample exists (background beyond the nodes). Cells cmin..cmax cover the node box
+// plus a margin of one block on each side; a cell beyond them reads only background samples
+// (the margin is >= 8 cells, the stencil reaches 2), so its density is the background.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include "axis_grid.h"
+#include "cell_polynomial.h"
+#include "cell_search.h"
+#include "npr/vdb_crossing_finder.h"
+#include "vdb_grid.h"
+
+namespace npr {
+
+using detail::AxisGrid;
+using detail::BoundLevel;
+
+namespace {
+
+constexpr int kLeafLog2 = 3;                // a leaf node is 8^3 voxels: the finest block
+static_assert(openvdb::FloatTree::LeafNodeType::LOG2DIM == kLeafLog2, "FloatTree leaves of 8^3 voxels");
+constexpr long kMaxBlocks = 1L << 22;       // most blocks of the finest level
+constexpr int kCoarserLog2 = 2;             // coarser levels: blocks of 4^3 blocks
+
+long floorDiv(long a, long b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+// Value range of a region, or of several combined.
+struct Range {
+  float lo, hi;
+  void add(const Range& r) {
+    lo = std::min(lo, r.lo);
+    hi = std::max(hi, r.hi);
+  }
+};
+
+}  // namespace
+
+struct VdbCrossingFinder::Impl {
+  const VdbVolume::Impl* vol = nullptr;
+  Interpolation mode = Interpolation::Trilinear;
+  detail::CellPolynomial poly{Interpolation::Trilinear};
+  bool empty = true;    // no node holds anything but the background: no cells
+  double outside = 0;   // the density beyond the cells: the background, clamped at 0
+  AxisGrid grid[3];     // n = 1 (one cell per index unit), cells cmin..cmax
+  std::vector<BoundLevel> levels;
+
+  void build();
+  CrossingResult exact(VdbAccessor& acc, const Ray& ray, double t0, double t1, const double* T,
+                       int count, const CrossingOptions& opt) const;
+
+  // The grid's cells as cell_search.h walks them (one per query: it owns the accessor's cache).
+  struct Cells {
+    const Impl& impl;
+    VdbAccessor& acc;
+    const AxisGrid& axis(int a) const { return impl.grid[a]; }
+    const detail::CellPolynomial& polynomial() const { return impl.poly; }
+    const std::vector<BoundLevel>& levels() const { return impl.levels; }
+    double density(const Vec3& p) { return vdbDensityAtIndex(acc, impl.mode, p); }
+    // The stencil spans at most two leaf-sized regions per axis: each region is read once, from
+    // its leaf's buffer, or as the one value of the tile or background it lies in.
+    void gather(const long c[3], double S[4][4][4], double& smin, double& smax) {
+      constexpr int kMask = (1 << kLeafLog2) - 1;
+      const int m = impl.poly.stencil();
+      int first[3];
+      for (int a = 0; a < 3; ++a) {
+        const long f = c[a] + detail::stencilOffset(impl.mode, 0);
+        first[a] = int(std::clamp<long>(f, std::numeric_limits<int>::min(), std::numeric_limits<int>::max() - 4));
+      }
+      // Per axis the stencil's runs of positions inside one region: [start, end) of 0..m.
+      int cut[3];  // the first position in the second region (m when there is none)
+      for (int a = 0; a < 3; ++a) {
+        cut[a] = m;
+        for (int i = 1; i < m; ++i)
+          if (((first[a] + i) & ~kMask) != (first[a] & ~kMask)) {
+            cut[a] = i;
+            break;
+          }
+      }
+      for (int rz = 0; rz < (cut[2] < m ? 2 : 1); ++rz)
+        for (int ry = 0; ry < (cut[1] < m ? 2 : 1); ++ry)
+          for (int rx = 0; rx < (cut[0] < m ? 2 : 1); ++rx) {
+            const int lo[3] = {rx ? cut[0] : 0, ry ? cut[1] : 0, rz ? cut[2] : 0};
+            const int hi[3] = {rx ? m : cut[0], ry ? m : cut[1], rz ? m : cut[2]};
+            const openvdb::Coord at(first[0] + lo[0], first[1] + lo[1], first[2] + lo[2]);
+            const openvdb::FloatTree::LeafNodeType* leaf = acc.probeConstLeaf(at);
+            const float* data = leaf ? leaf->buffer().data() : nullptr;
+            const double uniform = leaf ? 0.0 : double(acc.getValue(at));
+            for (int k = lo[2]; k < hi[2]; ++k)
+              for (int j = lo[1]; j < hi[1]; ++j)
+                for (int i = lo[0]; i < hi[0]; ++i) {
+                  const double v = data ? double(data[(((first[0] + i) & kMask) << (2 * kLeafLog2)) |
+                                                      (((first[1] + j) & kMask) << kLeafLog2) | ((first[2] + k) & kMask)])
+                                        : uniform;
+                  S[k][j][i] = v;
+                  smin = v < smin ? v : smin;
+                  smax = v > smax ? v : smax;
+                }
+          }
+    }
+  };
+
+ private:
+  std::vector<Range> ownRanges(long block) const;
+  void dilate(std::vector<Range>& ranges) const;
+};
+
+// The value range of each block's own region of block^3 samples: the leaf or the tile it lies in,
+// else the background. With leaf-sized blocks each region is exactly one of them (leaves and
+// tiles are aligned to 8); larger blocks combine whatever meets them with the background (a
+// block may lie partly outside every node).
+std::vector<Range> VdbCrossingFinder::Impl::ownRanges(long block) const {
+  const BoundLevel& l0 = levels.front();
+  const float bg = float(vol->background);
+  std::vector<Range> own(std::size_t(l0.dims[0] * l0.dims[1] * l0.dims[2]), Range{bg, bg});
+  const bool exact = block == (1L << kLeafLog2);
+  auto at = [&](long bx, long by, long bz) -> Range& {
+    return own[std::size_t((bz * l0.dims[1] + by) * l0.dims[0] + bx)];
+  };
+  auto blockOf = [&](int a, int coord) { return floorDiv(long(coord) - grid[a].cmin, block); };
+  const openvdb::FloatTree& tree = vol->tree();
+  for (auto leaf = tree.cbeginLeaf(); leaf; ++leaf) {
+    const float* data = leaf->buffer().data();
+    Range r{data[0], data[0]};
+    for (openvdb::Index n = 1; n < leaf->SIZE; ++n) r.add(Range{data[n], data[n]});
+    const openvdb::Coord o = leaf->origin();
+    Range& dst = at(blockOf(0, o[0]), blockOf(1, o[1]), blockOf(2, o[2]));
+    if (exact) dst = r;
+    else dst.add(r);
+  }
+  auto tile = tree.cbeginValueAll();
+  tile.setMaxDepth(tile.getLeafDepth() - 1);
+  for (; tile; ++tile) {
+    const float t = *tile;
+    if (t == bg) continue;
+    const openvdb::CoordBBox box = tile.getBoundingBox();
+    long lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::max(0L, blockOf(a, box.min()[a]));
+      hi[a] = std::min(l0.dims[a] - 1, blockOf(a, box.max()[a]));
+    }
+    for (long bz = lo[2]; bz <= hi[2]; ++bz)
+      for (long by = lo[1]; by <= hi[1]; ++by)
+        for (long bx = lo[0]; bx <= hi[0]; ++bx) {
+          Range& dst = at(bx, by, bz);
+          if (exact) dst = Range{t, t};
+          else dst.add(Range{t, t});
+        }
+  }
+  return own;
+}
+
+// Each block's range becomes that of all the samples its cells' stencils read: its own region
+// and, per axis, the next one (trilinear: offsets 0, 1) or the previous and the next (tricubic:
+// -1..2); nearest reads only its own. Blocks beyond the grid hold the background.
+void VdbCrossingFinder::Impl::dilate(std::vector<Range>& ranges) const {
+  const int from = mode == Interpolation::Tricubic ? -1 : 0;
+  const int to = mode == Interpolation::Nearest ? 0 : 1;
+  if (from == 0 && to == 0) return;
+  const long* dims = levels.front().dims;
+  const long stride[3] = {1, dims[0], dims[0] * dims[1]};
+  const float bg = float(vol->background);
+  std::vector<Range> line;
+  for (int a = 0; a < 3; ++a) {  // one axis at a time: the neighbourhood is a product
+    const int p = (a + 1) % 3, q = (a + 2) % 3;
+    const long n = dims[a];
+    line.resize(std::size_t(n));
+    for (long j = 0; j < dims[q]; ++j)
+      for (long i = 0; i < dims[p]; ++i) {
+        Range* first = &ranges[std::size_t(i * stride[p] + j * stride[q])];
+        for (long b = 0; b < n; ++b) line[std::size_t(b)] = first[b * stride[a]];
+        for (long b = 0; b < n; ++b) {
+          Range r = line[std::size_t(b)];
+          for (int o = from; o <= to; ++o) {
+            const long nb = b + o;
+            r.add(nb >= 0 && nb < n ? line[std::size_t(nb)] : Range{bg, bg});
+          }
+          first[b * stride[a]] = r;
+        }
+      }
+  }
+}
+
+void VdbCrossingFinder::Impl::build() {
+  poly = detail::CellPolynomial(mode);
+  outside = std::max(0.0, vol->background);
+  const openvdb::CoordBBox& box = vol->nodeBox;
+  empty = box.empty();
+  if (empty) return;
+  long block = 1L << kLeafLog2;
+  int log2 = kLeafLog2;
+  long dims[3];
+  for (;; block *= 2, ++log2) {
+    for (int a = 0; a < 3; ++a) dims[a] = floorDiv(box.max()[a], block) - floorDiv(box.min()[a], block) + 3;
+    if (double(dims[0]) * double(dims[1]) * double(dims[2]) <= double(kMaxBlocks)) break;
+  }
+  for (int a = 0; a < 3; ++a) {
+    grid[a].n = 1;
+    grid[a].shift = mode == Interpolation::Nearest ? -0.5 : 0.0;
+    grid[a].periodic = false;
+    grid[a].cmin = (floorDiv(box.min()[a], block) - 1) * block;
+    grid[a].cmax = grid[a].cmin + dims[a] * block - 1;
+  }
+  BoundLevel l0;
+  l0.shift = log2;
+  for (int a = 0; a < 3; ++a) l0.dims[a] = dims[a];
+  levels.push_back(std::move(l0));
+  std::vector<Range> ranges = ownRanges(block);
+  dilate(ranges);
+  BoundLevel& first = levels.front();
+  first.maxBound.resize(ranges.size());
+  for (std::size_t b = 0; b < ranges.size(); ++b)
+    first.maxBound[b] = poly.bound(ranges[b].lo, ranges[b].hi) + detail::kBoundMargin;
+  detail::addCoarserLevels(levels, kCoarserLog2);
+}
+
+CrossingResult VdbCrossingFinder::Impl::exact(VdbAccessor& acc, const Ray& ray, double t0, double t1,
+                                              const double* T, int count,
+                                              const CrossingOptions& opt) const {
+  CrossingResult r;
+  const double reachTol = std::max(0.0, opt.reachTolerance);
+  // Densities are >= 0 everywhere, so these are reached at once.
+  detail::reachLevelsAt(0.0, t0, T, count, reachTol, r);
+  if (r.level == count && !opt.exactMaxDensity) return r;
+  // Clip the segment to the cells; beyond them the density is `outside`.
+  double ta = t0, tb = t1;
+  bool meets = !empty;
+  const double o[3] = {ray.origin.x, ray.origin.y, ray.origin.z};
+  const double d[3] = {ray.direction.x, ray.direction.y, ray.direction.z};
+  for (int a = 0; a < 3 && meets; ++a) {
+    const double lo = double(grid[a].cmin) + grid[a].shift, hi = double(grid[a].cmax + 1) + grid[a].shift;
+    if (d[a] == 0.0) {
+      meets = o[a] >= lo && o[a] < hi;
+      continue;
+    }
+    double e0 = (lo - o[a]) / d[a], e1 = (hi - o[a]) / d[a];
+    if (e0 > e1) std::swap(e0, e1);
+    ta = std::max(ta, e0);
+    tb = std::min(tb, e1);
+  }
+  if (!meets || !(tb > ta)) {
+    detail::reachLevelsAt(outside, t0, T, count, reachTol, r);
+    r.maxDensity = outside;
+    return r;
+  }
+  if (ta > t0) {
+    detail::reachLevelsAt(outside, t0, T, count, reachTol, r);
+    r.maxDensity = outside;
+    if (r.level == count && !opt.exactMaxDensity) return r;
+  }
+  Cells cells{*this, acc};
+  detail::searchCells(cells, ray, ta, tb, t1 - t0, T, count, opt, r);
+  if (tb < t1) {
+    detail::reachLevelsAt(outside, tb, T, count, reachTol, r);
+    r.maxDensity = std::max(r.maxDensity, outside);
+  }
+  return r;
+}
+
+VdbCrossingFinder::VdbCrossingFinder(std::shared_ptr<const VdbVolume> volume, Interpolation mode)
+    : volume_(std::move(volume)), mode_(mode), impl_(new Impl) {
+  if (!volume_) throw std::invalid_argument("VdbCrossingFinder needs a volume");
+  impl_->vol = &volume_->impl();
+  impl_->mode = mode;
+  impl_->build();
+}
+
+VdbCrossingFinder::~VdbCrossingFinder() = default;
+
+CrossingResult VdbCrossingFinder::find(const Ray& ray, double t0, double t1, const double* thresholds,
+                                       int count, const CrossingOptions& options) const noexcept {
+  if (!detail::isSearchable(ray, t0, t1, thresholds, count)) return CrossingResult();
+  const VdbVolume::Impl& v = volume_->impl();
+  Ray index;
+  index.origin = v.toIndex(ray.origin);
+  index.direction = v.toIndex(ray.origin + ray.direction) - index.origin;
+  if (!detail::isSearchable(index, t0, t1, thresholds, count)) return CrossingResult();
+  VdbAccessor acc(v.tree());
+  if (options.method == CrossingMethod::Sampled)
+    return detail::sampledCrossings([&](const Vec3& p) { return vdbDensityAtIndex(acc, mode_, p); },
+                                    index, t0, t1, thresholds, count, options);
+  return impl_->exact(acc, index, t0, t1, thresholds, count, options);
+}
+
+}  // namespace npr
