@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Build the patched POV-Ray 3.7.0.10 (called by the `povray` target of CMakeLists.txt).
 #
-#   build-povray.sh REPO POVRAY_DIR NPR_LIBRARY NPR_INCLUDE BIN_DIR
+#   build-povray.sh REPO POVRAY_DIR NPR_LIBRARY NPR_INCLUDE BIN_DIR [LINK_LIBRARIES]
 #
+# LINK_LIBRARIES       what the npr library needs after it on the link line (space-separated:
+#                      OpenVDB and the libraries its headers use)
 # POVRAY_DIR/pristine  Debian's source, verified and prepared (third_party/fetch-povray.sh)
 # POVRAY_DIR/work      a copy of it with povray-patches/series applied, configured once and then
 #                      rebuilt incrementally by POV-Ray's own make: a changed patch rewrites only
@@ -12,8 +14,8 @@
 set -euo pipefail
 
 die() { echo "build-povray: $*" >&2; exit 1; }
-[ $# -eq 5 ] || die "usage: build-povray.sh REPO POVRAY_DIR NPR_LIBRARY NPR_INCLUDE BIN_DIR"
-repo=$1; dir=$2; npr_lib=$3; npr_include=$4; bin=$5
+[ $# -eq 5 ] || [ $# -eq 6 ] || die "usage: build-povray.sh REPO POVRAY_DIR NPR_LIBRARY NPR_INCLUDE BIN_DIR [LINK_LIBRARIES]"
+repo=$1; dir=$2; npr_lib=$3; npr_include=$4; bin=$5; link_libs=${6:-}
 mkdir -p "$dir" "$bin"
 dir=$(cd "$dir" && pwd)
 jobs=$(nproc 2>/dev/null || echo 2)
@@ -41,16 +43,23 @@ ldflags="$(DEB_BUILD_MAINT_OPTIONS=hardening=+all dpkg-buildflags --get LDFLAGS)
 conf_args=(--disable-optimiz --disable-strip --without-x --without-libsdl
   --with-boost-thread=boost_thread --sysconfdir="$dir/etc"
   "COMPILED_BY=hfnpr (POV-Ray patched for artistic rendering of functional volumes)"
-  "CXXFLAGS=$cxxflags" "CPPFLAGS=$cppflags" "LDFLAGS=$ldflags" "LIBS=$npr_lib")
+  "CXXFLAGS=$cxxflags" "CPPFLAGS=$cppflags" "LDFLAGS=$ldflags" "LIBS=$npr_lib${link_libs:+ $link_libs}")
 conf_id=$(printf '%s\n' "${conf_args[@]}" | sha256sum | cut -d' ' -f1)
 if [ ! -f "$work/.hfnpr-configured" ] || [ "$(cat "$work/.hfnpr-configured")" != "$conf_id" ]; then
   echo "build-povray: configuring (log: $dir/configure.log)"
+  # Every source includes config.h: when a new configuration (e.g. only a longer link line)
+  # leaves it as it was, it keeps its time stamp, so that nothing is recompiled.
+  [ ! -f "$work/unix/config.h" ] || cp -p "$work/unix/config.h" "$work/unix/config.h.before"
   if ! (cd "$work" && ./configure "${conf_args[@]}") >"$dir/configure.log" 2>&1; then
     tail -n 20 "$dir/configure.log" >&2
     die "POV-Ray's configure failed (full log: $dir/configure.log)"
   fi
   # As Debian does: keep the build path out of the binary's embedded flags.
   sed -i '/CXXFLAGS/s/ -ffile-prefix-map=[^ ]* / /' "$work/unix/config.h"
+  if [ -f "$work/unix/config.h.before" ]; then
+    ! cmp -s "$work/unix/config.h" "$work/unix/config.h.before" || touch -r "$work/unix/config.h.before" "$work/unix/config.h"
+    rm -f "$work/unix/config.h.before"
+  fi
   echo "$conf_id" >"$work/.hfnpr-configured"
 fi
 

@@ -20,6 +20,7 @@
 #include "npr/frame_record.h"
 #include "npr/media_style.h"
 #include "npr/threshold_crossings.h"
+#include "npr/vdb_crossing_finder.h"
 
 namespace pov
 {
@@ -42,6 +43,8 @@ class NprMediaBinding
 			   density->Vals.Density_File != NULL && density->Vals.Density_File->Data != NULL &&
 			   Npr_OnlyTransforms(density->Warps))
 			{
+				if(Npr_BindVdb(*density)) // density_file vdb: its grid (no npr::Volume below)
+					warps = density->Warps;
 				std::shared_ptr<const npr::Volume> volume = Npr_VolumeOf(density->Vals.Density_File->Data);
 				const bool identityWave = volume && (density->Frequency == 0.0 ||
 				                          (density->Frequency == 1.0 && density->Phase == 0.0 && Npr_MaxSample(*volume) <= 1.0));
@@ -54,15 +57,16 @@ class NprMediaBinding
 			}
 			this->density = density;
 			if(std::getenv("HFNPR_STATS") != NULL)
-				std::fprintf(stderr, "hfnpr: npr media density: %s\n", finder ? "density file, exact voxel search" : "general density, sampling with refinement");
+				std::fprintf(stderr, "hfnpr: npr media density: %s\n", finder ? "density file, exact voxel search" :
+				             vdbFinder ? "vdb grid, exact voxel search" : "general density, sampling with refinement");
 		}
 
 		npr::CrossingResult Find(const npr::MediaStyle& style, const Ray& ray, DBL depth, TraceThreadData *td) const
 		{
-			if(finder)
+			if(finder || vdbFinder)
 			{
-				// Map the ray into the file's unit cube through the density's transformations; the
-				// map is affine, so the ray parameter t is the same on both sides.
+				// Map the ray into the file's unit cube (a grid's world space) through the density's
+				// transformations; the map is affine, so the ray parameter t is the same on both sides.
 				npr::Ray r;
 				VECTOR p0, p1;
 				Assign_Vector(p0, ray.Origin);
@@ -71,6 +75,8 @@ class NprMediaBinding
 				Npr_Warp(p1, warps);
 				r.origin = npr::Vec3{p0[X], p0[Y], p0[Z]};
 				r.direction = npr::Vec3{p1[X] - p0[X], p1[Y] - p0[Y], p1[Z] - p0[Z]};
+				if(vdbFinder)
+					return vdbFinder->find(r, 0.0, depth, &style.thresholds[0], (int)style.thresholds.size(), style.crossing);
 				return finder->find(r, 0.0, depth, &style.thresholds[0], (int)style.thresholds.size(), style.crossing);
 			}
 			NprPigmentDensity f(density, td);
@@ -80,10 +86,11 @@ class NprMediaBinding
 			return npr::findFunctionCrossings(f, r, 0.0, depth, &style.thresholds[0], (int)style.thresholds.size(), style.crossing);
 		}
 
-		bool IsExact() const { return (bool)finder; }
+		bool IsExact() const { return finder || vdbFinder; }
 
 	private:
 		std::unique_ptr<npr::VolumeCrossingFinder> finder;
+		std::unique_ptr<npr::VdbCrossingFinder> vdbFinder;
 		const WARP *warps = NULL;
 		const PIGMENT *density = NULL;
 
@@ -119,6 +126,17 @@ class NprMediaBinding
 				if(a.Vals.colour[c] != 0.0f || b.Vals.colour[c] != (c < 3 ? 1.0f : 0.0f))
 					return false;
 			return a.value == 0.0f && b.value == 1.0f;
+		}
+
+		// A density_file vdb whose wave gives the grid's density itself (as for DF3 files above)
+		// gets the exact search in its grid.
+		bool Npr_BindVdb(const PIGMENT& density)
+		{
+			const std::shared_ptr<const npr::VdbVolume> *vdb = density.Vals.Density_File->Data->Npr_Vdb;
+			if(vdb == NULL || !(density.Frequency == 0.0 || (density.Frequency == 1.0 && density.Phase == 0.0 && (*vdb)->maxValue() <= 1.0)))
+				return false;
+			vdbFinder.reset(new npr::VdbCrossingFinder(*vdb, npr::interpolationFromPovray(density.Vals.Density_File->Interpolation)));
+			return true;
 		}
 
 		static bool Npr_OnlyTransforms(const WARP *warp)
