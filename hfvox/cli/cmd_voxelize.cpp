@@ -20,12 +20,15 @@ namespace {
 
 const char* kHelp =
     "usage: hfvox voxelize MODEL.hf -o OUT.df3 --res N|NX,NY,NZ --bbox x0,y0,z0,x1,y1,z1 [options]\n\n"
-    "Samples the model on a grid over the bbox and writes a volume file, plus OUT.inc (DF3 formats),\n"
-    "a POV-Ray include declaring NAME_File, NAME_Min, NAME_Max, NAME_Resolution and NAME_Transform\n"
-    "(NAME: OUT's base name), so that\n"
+    "Samples the model on a grid over the bbox and writes a volume file, plus OUT.inc, a POV-Ray\n"
+    "include declaring NAME_File, NAME_Min, NAME_Max, NAME_Resolution and NAME_Transform (NAME:\n"
+    "OUT's base name), so that\n"
     "    box { 0, 1 hollow interior { media { density { density_file df3 NAME_File } } }\n"
     "          transform NAME_Transform }\n"
-    "puts the volume where it was modelled. Sample positions follow the renderer's lookup:\n"
+    "puts the volume where it was modelled; for vdb, NAME_Grid instead of NAME_Transform:\n"
+    "    box { NAME_Min, NAME_Max hollow interior { media { density {\n"
+    "          density_file vdb NAME_File grid NAME_Grid } } } }\n"
+    "Sample positions follow the renderer's lookup:\n"
     "  stock DF3 (df3-8, df3-16, df3-32): vertex-centred, sample i at x0 + i/N (x1-x0), where stock\n"
     "    POV-Ray looks samples up for interpolate 1 and 2 (interpolate 0 sees them half a voxel off)\n"
     "  extended DF3 (df3-float, df3-text) and vdb: voxel-centred, sample i at x0 + (i+0.5)/N (x1-x0)\n\n"
@@ -101,13 +104,12 @@ int run_voxelize(const std::vector<std::string>& args) {
     for (int f = 0; f < frames; ++f) outputs.push_back(volume::frame_path(out_path, f));
   else
     outputs.push_back(out_path);
-  const bool write_inc = volume::is_df3(format);
   const std::string inc_path = volume::include_path_for(out_path);
   for (const std::string& o : outputs) {
     check_output_path(o, {model_path});
-    if (write_inc && o == inc_path) throw UsageError(o + ": the volume would overwrite its own include file");
+    if (o == inc_path) throw UsageError(o + ": the volume would overwrite its own include file");
   }
-  if (write_inc) check_output_path(inc_path, {model_path});
+  check_output_path(inc_path, {model_path});
 
   check_memory(volume::memory_estimate(format, grid.voxel_count()), sopt.max_memory,
                "a " + std::to_string(grid.res[0]) + "x" + std::to_string(grid.res[1]) + "x" +
@@ -141,12 +143,13 @@ int run_voxelize(const std::vector<std::string>& args) {
     std::fflush(stdout);
   }
 
-  if (write_inc) {
+  {  // OUT.inc, for every format
     volume::IncludeSpec inc;
     inc.name = volume::pov_identifier(out_path);
     inc.command_line = cmd;
     inc.file = volume::base_name(outputs.front());
     inc.grid = grid;
+    if (format == volume::VolumeFormat::Vdb) inc.vdb_grid = "density";
     if (frames) {
       inc.frames = frames;
       inc.t0 = t0;

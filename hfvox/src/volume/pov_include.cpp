@@ -70,17 +70,21 @@ std::string pov_include_text(const IncludeSpec& s) {
   const std::string& n = s.name;
   std::string t;
   t += "// hfvox " + s.command_line + "\n";
+  const bool vdb = !s.vdb_grid.empty();
   t += "// " + std::to_string(s.grid.res[0]) + "x" + std::to_string(s.grid.res[1]) + "x" +
        std::to_string(s.grid.res[2]) + " samples, " + centring_name(s.grid.centring) +
-       " in the unit cube; " + n + "_Transform maps the unit cube onto the bbox\n";
+       (vdb ? "; an OpenVDB grid in world coordinates: the box " + n + "_Min, " + n + "_Max holds it\n"
+            : " in the unit cube; " + n + "_Transform maps the unit cube onto the bbox\n");
   t += "#declare " + n + "_File = " + pov_string(s.file) + ";\n";
+  if (vdb) t += "#declare " + n + "_Grid = " + pov_string(s.vdb_grid) + ";\n";
   t += "#declare " + n + "_Min = " + vec(b.lo[0], b.lo[1], b.lo[2]) + ";\n";
   t += "#declare " + n + "_Max = " + vec(b.hi[0], b.hi[1], b.hi[2]) + ";\n";
   t += "#declare " + n + "_Resolution = <" + std::to_string(s.grid.res[0]) + ", " + std::to_string(s.grid.res[1]) +
        ", " + std::to_string(s.grid.res[2]) + ">;\n";
-  t += "#declare " + n + "_Transform = transform { scale " +
-       vec(b.hi[0] - b.lo[0], b.hi[1] - b.lo[1], b.hi[2] - b.lo[2]) + " translate " + vec(b.lo[0], b.lo[1], b.lo[2]) +
-       " };\n";
+  if (!vdb)
+    t += "#declare " + n + "_Transform = transform { scale " +
+         vec(b.hi[0] - b.lo[0], b.hi[1] - b.lo[1], b.hi[2] - b.lo[2]) + " translate " + vec(b.lo[0], b.lo[1], b.lo[2]) +
+         " };\n";
   if (s.frames > 0) {
     t += "#declare " + n + "_Frames = " + std::to_string(s.frames) + ";\n";
     t += "#declare " + n + "_Time_Range = <" + num(s.t0) + ", " + num(s.t1) + ">;\n";
@@ -88,8 +92,9 @@ std::string pov_include_text(const IncludeSpec& s) {
          pov_string(s.frame_suffix) + ") #end\n";
     // The whole series in one name, for `density_file df3 NAME_File_Pattern frames NAME_Frames`:
     // a literal '%' of the name is doubled so that only the frame number is a conversion.
-    t += "#declare " + n + "_File_Pattern = " + pov_string(printf_literal(s.frame_prefix) + "%04d" +
-                                                       printf_literal(s.frame_suffix)) + ";\n";
+    if (!vdb)
+      t += "#declare " + n + "_File_Pattern = " + pov_string(printf_literal(s.frame_prefix) + "%04d" +
+                                                         printf_literal(s.frame_suffix)) + ";\n";
   }
   return t;
 }

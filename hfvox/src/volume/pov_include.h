@@ -7,7 +7,12 @@
 //     transform steam_Transform }
 //
 // NAME_Transform scales the unit cube (the density_file's domain) to the bbox's size and moves
-// it to the bbox's lower corner. A time series adds NAME_Frames, NAME_Time_Range and the macro
+// it to the bbox's lower corner. An OpenVDB grid is looked up in world coordinates, so its
+// include has no NAME_Transform but NAME_Grid, the grid's name:
+//
+//   box { steam_Min, steam_Max pigment { rgbt 1 } hollow
+//     interior { media { density { density_file vdb steam_File grid steam_Grid } } } }
+// A time series adds NAME_Frames, NAME_Time_Range and the macro
 // NAME_File_At(I) giving frame I's file name and NAME_File_Pattern, the printf-style name of all
 // frames ("smoke_%04d.df3") that the patched density_file reads as a series.
 #pragma once
@@ -23,6 +28,7 @@ struct IncludeSpec {
   std::string command_line;  // for the first comment line
   std::string file;          // the volume file's base name (frame 0's for a series)
   SampleGrid grid;
+  std::string vdb_grid;      // an OpenVDB file's grid name ("" for a DF3 file)
   // Time series: frames > 0, frame I is frame_prefix + 4-digit I + frame_suffix.
   int frames = 0;
   double t0 = 0.0, t1 = 0.0;

@@ -1,5 +1,5 @@
 # Every --format: the file reads back (hfvox info, npr's reader) with the header it should have;
-# DF3 formats get their .inc, vdb does not; nothing temporary is left.
+# every format gets its .inc (vdb's names its grid and has no transform); nothing temporary is left.
 source "$(dirname "$0")/lib.sh"
 box=-8,-8,-8,8,8,8
 check() {  # FORMAT FILE REGEX...
@@ -17,7 +17,9 @@ check df3-text ct.df3 "extended DF3" "\[Format\] +Text" "\[Cyclic\] +Off"
 check vdb c.vdb "OpenVDB" "grid 'density' +Tree_float" "voxel size +0.666666667, 0.8, 1" \
   "voxel [(]0,0,0[)] centred at -7.66666667, -7.6, -7.5"
 for f in c8 c16 c32 cf ct; do [ -f $f.inc ] || fail "$f.inc missing"; grep -q "#declare ${f}_File = \"$f.df3\";" $f.inc || fail "$f.inc"; done
-[ ! -e c.inc ] || fail "vdb got a POV-Ray include"
+grep -q '#declare c_File = "c.vdb";' c.inc && grep -q '#declare c_Grid = "density";' c.inc &&
+  grep -q '#declare c_Min = <-8, -8, -8>;' c.inc || fail "c.inc (vdb) does not name the file, the grid and the box"
+! grep -q "_Transform" c.inc || fail "c.inc (vdb) has a transform, but the grid is in world coordinates"
 head -c 6 c8.df3 | od -An -tx1 | grep -q "00 18 00 14 00 10" || fail "stock header is not 24, 20, 16 big-endian"
 # The float and text files hold the same samples.
 grep "density" <("$HFVOX" info cf.df3) > a.txt

@@ -74,6 +74,25 @@ TEST(PovInclude, ThePatternOfASeriesDoublesAPercentSignOfTheName) {
   EXPECT_NE(t.find("#declare v100_smoke_File_Pattern = \"100%%smoke_%04d.df3\";\n"), std::string::npos) << t;
 }
 
+TEST(PovInclude, AVdbIncludeNamesTheGridAndHasNoTransformAsTheGridIsInWorldCoordinates) {
+  IncludeSpec s;
+  s.name = "steam";
+  s.file = "steam.vdb";
+  s.vdb_grid = "density";
+  s.grid.box.lo = {-8, -8, -8};
+  s.grid.box.hi = {8, 8, 8};
+  s.frames = 3;
+  s.frame_prefix = "steam_";
+  s.frame_suffix = ".vdb";
+  const std::string t = pov_include_text(s);
+  EXPECT_NE(t.find("#declare steam_File = \"steam.vdb\";\n#declare steam_Grid = \"density\";\n"), std::string::npos) << t;
+  EXPECT_NE(t.find("#declare steam_Min = <-8, -8, -8>;\n"), std::string::npos) << t;
+  EXPECT_NE(t.find("#declare steam_Max = <8, 8, 8>;\n"), std::string::npos) << t;
+  EXPECT_EQ(t.find("_Transform"), std::string::npos) << t;
+  EXPECT_NE(t.find("#macro steam_File_At(I)"), std::string::npos) << t;
+  EXPECT_EQ(t.find("_File_Pattern"), std::string::npos) << t;  // the series syntax is for DF3 files
+}
+
 TEST(PovInclude, ASingleVolumeHasNoFilePattern) {
   IncludeSpec s;
   s.name = "steam";
