@@ -227,6 +227,19 @@ if(HFNPR_TEST_POVRAY)
   bad_scene(WithAStockDf3Claiming65535Cubed stock_huge_df3.pov --make stock_65535_cubed huge8.df3 --memory-mb 2000
     --message "stock_huge_df3.pov' line"
     --message "Parse Error: huge8.df3: volume of 65535 x 65535 x 65535 = 281462092005375 samples exceeds the limit of 268435456 samples")
+  # density_file vdb: a parse error naming the file and the grid.
+  bad_scene(WithAMissingVdbFile vdb_missing.pov
+    --message "vdb_missing.pov' line" --message "Parse Error: no_such.vdb: cannot find the file (grid \"density\")")
+  bad_scene(WithAVdbGridNameThatIsNotThere vdb_no_such_grid.pov --make vdb_good good.vdb
+    --message "Parse Error: good.vdb: no grid named \"smoke\"; the file has \"density\" (float)")
+  bad_scene(WithAVdbGridThatIsNotFloat vdb_not_float.pov --make vdb_vec3 vector.vdb
+    --message "Parse Error: vector.vdb: grid \"density\" is a vec3s grid, not a float grid")
+  bad_scene(WithATruncatedVdbFile vdb_truncated.pov --make vdb_truncated cut.vdb
+    --message "Parse Error: cut.vdb: not a VDB file, or damaged (grid \"density\"):")
+  bad_scene(WithATextFileAsVdb vdb_text.pov --make vdb_text text.vdb
+    --message "Parse Error: text.vdb: not a VDB file, or damaged (grid \"density\"):")
+  bad_scene(WithANanInAVdbGrid vdb_nan.pov --make vdb_nan nan.vdb
+    --message "Parse Error: nan.vdb: grid \"density\": the value at index (1, 2, 3) is not a finite number")
   bad_scene(WithATruncatedStockDf3 stock_truncated_df3.pov --make stock_truncated cut8.df3
     --message "Parse Error: cut8.df3: stock DF3 of 8 x 8 x 8 needs 512, 1024 or 2048 bytes of samples (8, 16 or 32-bit) but has 294 (truncated?)")
 endif()

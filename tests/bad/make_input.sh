@@ -8,6 +8,11 @@ good_df3() {  # good_df3 FORMAT RES FILE: a small volume of tests/cli/ball.hf
     --bbox -3,-3,-3,3,3,3 --format "$1" --quiet
   rm -f "${3%.*}.inc"
 }
+good_vdb() {  # good_vdb FILE: the same volume as an OpenVDB grid "density"
+  "$HFVOX" voxelize "$BAD_DIR/../cli/ball.hf" --field f --range -5,4 -o "$1" --res 8 \
+    --bbox -3,-3,-3,3,3,3 --format vdb --quiet
+  rm -f "${1%.*}.inc"
+}
 case $kind in
   # HyperFun sources
   empty) : > "$out" ;;
@@ -44,6 +49,17 @@ case $kind in
   text_too_few) good_df3 df3-text 4 good.df3; head -n -1 good.df3 > "$out"; rm good.df3 ;;
   text_nan) printf '[Type] Float\n[Format] Text\n[X_size] 2\n[Y_size] 1\n[Z_size] 1\n[Data]\n0.5 nan\n' > "$out" ;;
   text_binary_junk) { printf '[Type] Float\n[Format] Text\n[X_size] 2\n[Y_size] 1\n[Z_size] 1\n[Data]\n'; printf '\x00\xff\x01\x80'; } > "$out" ;;
+  # OpenVDB files (the patched POV-Ray's density_file vdb)
+  vdb_good) good_vdb "$out" ;;
+  vdb_truncated) good_vdb good.vdb; head -c "$(( $(stat -c %s good.vdb) / 2 ))" good.vdb > "$out"; rm good.vdb ;;
+  vdb_text) printf 'this is not an OpenVDB file\n' > "$out" ;;
+  vdb_vec3)  # a vector grid named "density", written by pyopenvdb
+    /usr/bin/python3 -c "import pyopenvdb as v, sys; g = v.Vec3SGrid(); g.name = 'density'; v.write(sys.argv[1], grids=[g])" "$out" ;;
+  vdb_nan)  # a float grid with a NaN voxel at (1, 2, 3), written by pyopenvdb
+    /usr/bin/python3 -c "
+import pyopenvdb as v, sys
+g = v.FloatGrid(); g.name = 'density'; g.getAccessor().setValueOn((1, 2, 3), float('nan'))
+v.write(sys.argv[1], grids=[g])" "$out" ;;
   # slice images
   png_garbage) printf 'this is not a PNG image\n' > "$out" ;;
   png_truncated) "$HFVOX" slice "$BAD_DIR/../cli/ball.hf" -nslice 1 -bmp sl -b -3,-3,-3,3,3,3 -w 16 --ext png --quiet

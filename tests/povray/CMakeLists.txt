@@ -132,3 +132,24 @@ add_test(NAME threshold.outline_lies_on_the_level_boundaries
           ${CMAKE_CURRENT_SOURCE_DIR}/strokes_cone.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
           $<TARGET_FILE:imgdark> ${CONE_SCENES} ${POVRAY_TEST_OUT}/outline_cone)
 set_tests_properties(threshold.outline_lies_on_the_level_boundaries PROPERTIES LABELS "povray;threshold")
+
+# density_file vdb: OpenVDB grids render like the same samples as a float DF3 (identical images),
+# whether pyopenvdb (Debian's python3-openvdb) or hfvox wrote them.
+function(hfnpr_vdb_test name kind tool scene)
+  add_test(NAME vdb.${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vdb_renders.sh ${kind} ${HFNPR_POVRAY_BIN} ${tool}
+            $<TARGET_FILE:imgcmp> ${scene} ${POVRAY_TEST_OUT}/vdb_${name} ${ARGN})
+  set_tests_properties(vdb.${name} PROPERTIES LABELS "povray;vdb")
+endfunction()
+foreach(interp 0 1 2)
+  hfnpr_vdb_test(a_pyopenvdb_grid_draws_the_cartoon_of_the_same_float_df3_at_interpolate_${interp}
+    cone-like-df3 $<TARGET_FILE:make_volume> ${CONE_SCENES}/cone_threshold.pov Declare=Cone_Interpolate=${interp})
+endforeach()
+hfnpr_vdb_test(a_pyopenvdb_grid_draws_the_strokes_of_the_same_float_df3
+  cone-like-df3 $<TARGET_FILE:make_volume> ${CONE_SCENES}/cone_strokes.pov)
+hfnpr_vdb_test(a_pyopenvdb_grid_looks_up_like_the_same_float_df3_as_a_pigment
+  cone-like-df3 $<TARGET_FILE:make_volume> ${CONE_SCENES}/cone_pigment.pov Declare=Cone_Interpolate=2)
+hfnpr_vdb_test(an_hfvox_grid_draws_the_steam_cartoon_of_the_same_float_df3
+  steam-like-df3 $<TARGET_FILE:hfvox> ${CMAKE_SOURCE_DIR}/scenes/steam_threshold.pov ${CMAKE_SOURCE_DIR}/scenes/steam_vdb.pov)
+hfnpr_vdb_test(the_cartoon_of_a_grid_is_the_same_at_one_and_two_threads_with_antialiasing
+  cone-threads $<TARGET_FILE:make_volume> ${CONE_SCENES}/cone_threshold.pov +A0.1)

@@ -1,11 +1,13 @@
 // npr_strokes on the analytic cone volume (d = 1 - 2r in the unit cube, scaled to [-1,1]^3):
 // level k is a ball of radius 1 - Tk, so the orthographic camera sees circles of radius 0.8
-// and 0.5 (80 and 50 pixels at 240x240), drawn as black strokes on white.
+// and 0.5 (80 and 50 pixels at 240x240), drawn as black strokes on white. Cone_Vdb=1 reads
+// cone.vdb instead, an OpenVDB grid of the same samples over [-1, 1]^3 (no transform).
 #version 3.7;
 #ifndef (Cone_Bands) #declare Cone_Bands = 0; #end
+#ifndef (Cone_Vdb) #declare Cone_Vdb = 0; #end
 camera { orthographic location <0, 0, -5> look_at <0, 0, 0> right x * 2.4 up y * 2.4 }
 background { rgb 1 }
-box { 0, 1
+box { #if (Cone_Vdb) -1, 1 #else 0, 1 #end
   pigment { rgbt 1 }
   hollow
   interior {
@@ -18,8 +20,8 @@ box { 0, 1
       #if (Cone_Bands)
       npr_threshold { [0.2 rgb <1, 0.8, 0.8>] [0.5 rgb <1, 0.6, 0.6>] }
       #end
-      density { density_file df3 "cone.df3" interpolate 1 }
+      density { #if (Cone_Vdb) density_file vdb "cone.vdb" #else density_file df3 "cone.df3" #end interpolate 1 }
     }
   }
-  translate -0.5 scale 2
+  #if (!Cone_Vdb) translate -0.5 scale 2 #end
 }

@@ -2,9 +2,11 @@
 // d = 1 - 2r around the centre of its unit cube, scaled here to [-1, 1]^3, so level k (d >= Tk)
 // is a ball of radius 1 - Tk and an orthographic camera sees discs of that radius.
 // Declare Cone_File (default "cone.df3"), Cone_Interpolate (default 1) and Cone_Crossing
-// (0 exact, N > 0: sampled N) on the command line.
+// (0 exact, N > 0: sampled N) on the command line. Cone_Vdb=1 reads cone.vdb instead, an
+// OpenVDB grid of the same samples over [-1, 1]^3 (world coordinates: no transform).
 #version 3.7;
-#ifndef (Cone_File) #declare Cone_File = "cone.df3"; #end
+#ifndef (Cone_Vdb) #declare Cone_Vdb = 0; #end
+#ifndef (Cone_File) #declare Cone_File = #if (Cone_Vdb) "cone.vdb" #else "cone.df3" #end; #end
 #ifndef (Cone_Interpolate) #declare Cone_Interpolate = 1; #end
 #ifndef (Cone_Crossing) #declare Cone_Crossing = 0; #end
 #ifndef (Cone_Lights) #declare Cone_Lights = 0; #end
@@ -16,7 +18,7 @@ background { rgb <0, 0, 0.5> }
   light_source { <-10 + I, 10, -10> rgb 1 }
 #end
 
-box { 0, 1
+box { #if (Cone_Vdb) -1, 1 #else 0, 1 #end
   pigment { rgbt 1 }
   hollow
   interior {
@@ -30,8 +32,11 @@ box { 0, 1
         [0.8 rgb 1.0]
         #if (Cone_Crossing > 0) crossing sampled Cone_Crossing #else crossing exact #end
       }
-      density { density_file df3 Cone_File interpolate Cone_Interpolate }
+      density {
+        #if (Cone_Vdb) density_file vdb Cone_File #else density_file df3 Cone_File #end
+        interpolate Cone_Interpolate
+      }
     }
   }
-  translate -0.5 scale 2
+  #if (!Cone_Vdb) translate -0.5 scale 2 #end
 }
