@@ -23,6 +23,8 @@ packages=(
   libsleef-dev libopenvdb-dev libboost-iostreams-dev
   # animation, fuzzing, plots
   ffmpeg parallel clang libclang-rt-14-dev python3 gnuplot-nox
+  # an independent OpenVDB reader/writer for the tests (import pyopenvdb with /usr/bin/python3)
+  python3-openvdb
 )
 
 missing=()
