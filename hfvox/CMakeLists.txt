@@ -3,7 +3,9 @@
 
 # Sources are listed by folder so that each layer stays on its own.
 file(GLOB HFVOX_LIB_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/interval/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/lib/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/lib/interval/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/front/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/compile/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/eval/*.cpp

@@ -18,7 +18,7 @@ void batch_per_point(Fn f, const BatchArg* args, int nargs, int n, double* out, 
     }
     call.clear();
     out[i] = f(refs.data(), nargs, call);
-    if (call.raised()) ctx.raise(i, call.kind());
+    if (call.raised()) ctx.raise(i, call.kind(), call.what());
   }
 }
 

@@ -60,13 +60,13 @@ namespace {
 // points go through the vector kernel; f - T into out. A zero-length segment is skipped and
 // raises a model error at every point, as at each point of the per-point form.
 void segments_batch(const double* begin, const double* end, const double* s, int nseg, const BatchArg& x,
-                    const BatchArg& T, int n, double* out, BatchContext& ctx) {
+                    const BatchArg& T, int n, double* out, BatchContext& ctx, const char* zero_length_what) {
   thread_local PreparedSegments segs;
   prepare_segments(begin, end, s, nseg, &segs);
   cauchy_points(segs, x.lanes[0], x.lanes[1], x.lanes[2], n, out, best_simd_level());
   for (int i = 0; i < n; ++i) out[i] -= T.at(0, i);
   if (segs.zero_length)
-    for (int i = 0; i < n; ++i) ctx.raise(i, ErrorKind::Model);
+    for (int i = 0; i < n; ++i) ctx.raise(i, ErrorKind::Model, zero_length_what);
 }
 
 }  // namespace
@@ -77,7 +77,8 @@ void conv_curve_batch(const BatchArg* args, int nargs, int n, double* out, Batch
     return;
   }
   const double* v = args[1].uniform;
-  segments_batch(v, v + 3, args[2].uniform, args[2].size, args[kX], args[3], n, out, ctx);
+  segments_batch(v, v + 3, args[2].uniform, args[2].size, args[kX], args[3], n, out, ctx,
+                 "hfConvCurve: a segment has zero length");
 }
 
 void conv_line_batch(const BatchArg* args, int nargs, int n, double* out, BatchContext& ctx) {
@@ -85,7 +86,8 @@ void conv_line_batch(const BatchArg* args, int nargs, int n, double* out, BatchC
     batch_per_point(conv_line, args, nargs, n, out, ctx);
     return;
   }
-  segments_batch(args[1].uniform, args[2].uniform, args[3].uniform, args[3].size, args[kX], args[4], n, out, ctx);
+  segments_batch(args[1].uniform, args[2].uniform, args[3].uniform, args[3].size, args[kX], args[4], n, out, ctx,
+                 "hfConvLine: a segment has zero length");
 }
 
 // hfConvLineR(x, begin, end, R): segments of kernel width S = 1/R for R < 1 (else 1), the sum

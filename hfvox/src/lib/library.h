@@ -14,6 +14,12 @@
 // (compile-time constants such as a skeleton's vertices) come once, the others as one array of
 // values per element. Batch and per-point entry points give the same values up to rounding.
 //
+// A function may also offer an inclusion function (IntervalFn) for the interval evaluator: given
+// an interval for every argument value, an interval holding every value the per-point entry
+// point can return for any choice of argument values inside them (the arguments are treated as
+// independent), the new intervals of its in-out arrays, and the error kinds it may raise there.
+// Without one the evaluator assumes the worst: any value, and a possible model error.
+//
 // The library is pure: no globals, no I/O. Everything a function needs beyond its arguments
 // (noise tables, error sink) comes through CallContext.
 #pragma once
@@ -23,6 +29,7 @@
 #include <vector>
 
 #include "hfvox/error_kind.h"
+#include "interval/interval.h"
 
 namespace hfvox::lib {
 
@@ -92,11 +99,18 @@ class BatchContext {
   BatchContext(const NoiseTables* noise, std::uint32_t* errors) : noise_(noise), errors_(errors) {}
   const NoiseTables& noise() const { return *noise_; }
   const NoiseTables* noise_tables() const { return noise_; }
-  void raise(int point, ErrorKind kind) { errors_[point] |= 1u << static_cast<unsigned>(kind); }
+  // `what` as for CallContext::raise: a string literal naming the function and the problem.
+  void raise(int point, ErrorKind kind, const char* what) {
+    errors_[point] |= 1u << static_cast<unsigned>(kind);
+    if (!what_) what_ = what;
+  }
+  // The message of the first raise() since construction, or nullptr.
+  const char* what() const { return what_; }
 
  private:
   const NoiseTables* noise_;
   std::uint32_t* errors_;
+  const char* what_ = nullptr;
 };
 
 // Writes out[0..n) for n >= 1 points. Only for functions without ArrayInOut parameters.
@@ -106,12 +120,39 @@ using BatchFn = void (*)(const BatchArg* args, int nargs, int n, double* out, Ba
 // nullptr when they fit, else a message such as "vect must hold 3 values per vertex".
 using SizeCheck = const char* (*)(const int* sizes, int nargs);
 
+using interval::Interval;
+
+// One argument of an inclusion function: `size` intervals, one per element. For an in-out
+// array the function replaces them by the intervals of the new values.
+struct IntervalRef {
+  Interval* data;
+  int size;
+};
+
+// Where an inclusion function says which errors its per-point function may raise in the box.
+class IntervalContext {
+ public:
+  explicit IntervalContext(const NoiseTables* noise) : noise_(noise) {}
+  const NoiseTables& noise() const { return *noise_; }
+  void may_raise(ErrorKind kind) { may_raise_ |= 1u << static_cast<unsigned>(kind); }
+  std::uint32_t may_raise_bits() const { return may_raise_; }
+  void clear() { may_raise_ = 0; }
+
+ private:
+  const NoiseTables* noise_;
+  std::uint32_t may_raise_ = 0;
+};
+
+// args as for Fn (one IntervalRef per argument). Returns the interval of the result.
+using IntervalFn = Interval (*)(IntervalRef* args, int nargs, IntervalContext& ctx);
+
 struct Function {
   std::string_view name;  // lower case, as HyperFun names are case-insensitive
   std::vector<Param> params;
   Fn fn;
   SizeCheck check = nullptr;
   BatchFn batch = nullptr;  // optional; without it the evaluator calls fn once per point
+  IntervalFn interval = nullptr;  // optional; see IntervalFn
 };
 
 // Every function of the standard and attribute libraries.

@@ -6,6 +6,7 @@
 
 #include "lib/common.h"
 #include "lib/functions.h"
+#include "lib/interval/inclusion_functions.h"
 #include "lib/library.h"
 
 namespace hfvox::lib {
@@ -18,10 +19,12 @@ using detail::kRejected;
 // overflowed to +-Inf saturates to +-DBL_MAX, and a NaN (which no function should produce for
 // finite input) becomes the rejection value with a model error, so nothing non-finite leaves the
 // library.
+constexpr const char* kProducedNaN = "a library function produced NaN (reported as -1111111111111)";
+
 inline double saturate(double v, CallContext& ctx) {
   if (std::isfinite(v)) return v;
   if (std::isnan(v)) {
-    ctx.raise(ErrorKind::Model, "a library function produced NaN (reported as -1111111111111)");
+    ctx.raise(ErrorKind::Model, kProducedNaN);
     return kRejected;
   }
   return v > 0 ? DBL_MAX : -DBL_MAX;
@@ -46,7 +49,7 @@ void guarded_batch(const BatchArg* args, int nargs, int n, double* out, BatchCon
   for (int i = 0; i < n; ++i) {
     if (std::isfinite(out[i])) continue;
     if (std::isnan(out[i])) {
-      ctx.raise(i, ErrorKind::Model);
+      ctx.raise(i, ErrorKind::Model, kProducedNaN);
       out[i] = kRejected;
     } else {
       out[i] = out[i] > 0 ? DBL_MAX : -DBL_MAX;
@@ -266,10 +269,17 @@ std::vector<Function> make_table() {
   };
 }
 
+// The table, each function with its inclusion function where it has one.
+std::vector<Function> make_table_with_intervals() {
+  std::vector<Function> table = make_table();
+  for (Function& f : table) f.interval = detail::interval_function(f.name);
+  return table;
+}
+
 }  // namespace
 
 const std::vector<Function>& all_functions() {
-  static const std::vector<Function> table = make_table();
+  static const std::vector<Function> table = make_table_with_intervals();
   return table;
 }
 
