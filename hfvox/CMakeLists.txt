@@ -7,8 +7,10 @@ file(GLOB HFVOX_LIB_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/lib/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/lib/interval/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/front/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/tape/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/compile/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/eval/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/model/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/volume/*.cpp)
 
 add_library(hfvox_core STATIC ${HFVOX_LIB_SOURCES})

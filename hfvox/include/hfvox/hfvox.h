@@ -7,9 +7,11 @@
 //   hfvox::Model m = hfvox::Model::compile(source, "steam.hf", opt);
 //   auto ev = m.make_evaluator();         // per-thread scratch memory
 //   ev->evaluate(coords, n, out, errors); // coords: x[1..dim] of n points, SoA
+//   auto iv = m.make_interval_evaluator(); // bounds over boxes instead of values at points
+//   iv->evaluate(box, bounds);            // box: x[1..dim] as intervals
 //
 // The language and its numbers are the original HyperFun interpreter's (EPS = 1e-6 in
-// divisions, powers and conditions; see src/eval/kernels.h for each operation). Differences,
+// divisions, powers and conditions; see src/tape/kernels.h for each operation). Differences,
 // on purpose: sign(v) is -1 for v < 0 (the original's code returns 1 for every v); array
 // literals may hold expressions, not only numbers; a run-time error does not stop the point:
 // it is flagged, the failing operation gives 0, and the point's outputs stay finite. Only the
@@ -23,6 +25,9 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "hfvox/error_kind.h"
+#include "hfvox/interval.h"
 
 namespace hfvox {
 
@@ -77,6 +82,7 @@ struct TapeStats {
 };
 
 class Evaluator;
+class IntervalEvaluator;
 
 class Model {
  public:
@@ -93,6 +99,7 @@ class Model {
 
   // Thread-safe: each thread makes its own evaluator; the Model itself is immutable.
   std::unique_ptr<Evaluator> make_evaluator() const;
+  std::unique_ptr<IntervalEvaluator> make_interval_evaluator() const;
 
   struct Impl;
 
@@ -111,6 +118,24 @@ class Evaluator {
   // errors (may be null): n bit masks, bit k set when ErrorKind k happened at point i
   // (hfvox/error_kind.h); those points get finite values.
   virtual void evaluate(const double* coords, int n, double* out, std::uint32_t* errors) = 0;
+
+  // What the first error of kind k in the last evaluate() call said, when the operation that
+  // raised it says more than the kind's name (a library function: "hfConvCurve: a segment has
+  // zero length"); nullptr otherwise. Valid until the next evaluate().
+  virtual const char* error_message(ErrorKind k) const = 0;
+};
+
+// Bounds of a model over boxes: for each output, an interval that holds its value at every
+// point of the box (the value evaluate() gives, errors or not), and the run-time errors that
+// may happen somewhere in the box. Sound, not always tight: an output may be bounded loosely
+// (at worst [-DBL_MAX, DBL_MAX]) where the model defeats the inclusion functions.
+class IntervalEvaluator {
+ public:
+  virtual ~IntervalEvaluator() = default;
+  // box: x[1..dim] as info().x_dim intervals (lo <= hi, finite); out: output_count() intervals.
+  // Returns the error kinds (bits 1 << ErrorKind, as evaluate()'s errors) that some point of the
+  // box may raise; 0 promises that no point raises any.
+  virtual std::uint32_t evaluate(const Interval* box, Interval* out) = 0;
 };
 
 }  // namespace hfvox

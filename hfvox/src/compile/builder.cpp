@@ -5,7 +5,7 @@
 #include <map>
 #include <set>
 
-#include "eval/kernels.h"
+#include "tape/kernels.h"
 
 namespace hfvox::compile {
 
@@ -93,7 +93,7 @@ std::optional<int> Builder::fold(const Instr& in) {
   if (in.op == Op::Truthy && is_boolean(in.a)) return in.a;
   // Everything else: when every operand is a constant, run the instruction itself on one point.
   int regs[3] = {in.a, in.b, in.c};
-  double vals[4][eval::kLaneMultiple] = {};
+  double vals[4][tape::kLaneMultiple] = {};
   Instr t = in;
   t.guard = -1;
   for (int k = 0; k < 3; ++k) {
@@ -106,9 +106,9 @@ std::optional<int> Builder::fold(const Instr& in) {
   t.b = in.b >= 0 ? 1 : -1;
   t.c = in.c >= 0 ? 2 : -1;
   t.dst = 3;
-  std::uint32_t err[eval::kLaneMultiple] = {};
+  std::uint32_t err[tape::kLaneMultiple] = {};
   lib::CallContext ctx(nullptr);
-  eval::run_instruction(t, &vals[0][0], eval::kLaneMultiple, eval::kLaneMultiple, 1, err, ctx, nullptr);
+  tape::run_instruction(t, &vals[0][0], tape::kLaneMultiple, tape::kLaneMultiple, 1, err, ctx, nullptr);
   if (err[0] != 0) return std::nullopt;  // left for run time, where it is counted per point
   return constant(vals[3][0]);
 }

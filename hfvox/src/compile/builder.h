@@ -10,9 +10,15 @@
 #include <unordered_map>
 #include <vector>
 
-#include "compile/tape.h"
+#include "tape/tape.h"
 
 namespace hfvox::compile {
+
+// The tape is the layer below the compiler (tape/tape.h): the compiler writes it.
+using tape::Instr;
+using tape::LibArg;
+using tape::Op;
+using tape::Tape;
 
 class Builder {
  public:

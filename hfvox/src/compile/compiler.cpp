@@ -7,7 +7,7 @@
 #include <set>
 
 #include "compile/builder.h"
-#include "eval/kernels.h"
+#include "tape/kernels.h"
 
 namespace hfvox::compile {
 
@@ -162,7 +162,7 @@ class Compiler {
   int constant_index(const Expr& index, int reg, int size, const std::string& array_name) {
     auto v = B_.constant_value(reg);
     if (!v) return -1;
-    double k = eval::hf_round(*v);
+    double k = tape::hf_round(*v);
     if (!(k >= 1 && k <= size)) {
       char buf[64];
       std::snprintf(buf, sizeof buf, "%.17g", *v);
@@ -424,12 +424,12 @@ class Compiler {
       case BinaryOp::Div: return op2(Op::Div, a, b, guard);
       case BinaryOp::Pow: {
         auto k = B_.constant_value(b);
-        if (k && B_.optimizing() && *k - std::floor(*k) < eval::kEps && std::fabs(*k) <= 1e6) {
+        if (k && B_.optimizing() && *k - std::floor(*k) < tape::kEps && std::fabs(*k) <= 1e6) {
           // Whole exponent known at compile time: repeated multiplication, as the original.
           Instr in;
           in.op = Op::PowInt;
           in.a = a;
-          int n = static_cast<int>(eval::hf_round(std::fabs(*k)));
+          int n = static_cast<int>(tape::hf_round(std::fabs(*k)));
           in.imm = *k < 0 ? -n : n;
           in.guard = guard;
           if (*k < 0 && n == 0) in.imm = 0;

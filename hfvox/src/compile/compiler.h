@@ -1,11 +1,13 @@
 // Turns the syntax tree of one object (and the objects it calls, inlined) into a tape.
 #pragma once
 
-#include "compile/tape.h"
+#include "tape/tape.h"
 #include "front/ast.h"
 #include "hfvox/hfvox.h"
 
 namespace hfvox::compile {
+
+using tape::Tape;  // the layer below the compiler (tape/tape.h): what it writes
 
 struct CompiledObject {
   Tape tape;

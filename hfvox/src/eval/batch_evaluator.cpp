@@ -4,16 +4,20 @@
 #include <cfloat>
 #include <cmath>
 
-#include "eval/kernels.h"
+#include "tape/kernels.h"
 
 namespace hfvox::eval {
 
-using compile::Instr;
-using compile::Op;
+using tape::Instr;
+using tape::Op;
+using tape::error_bit;
+using tape::kEps;
+using tape::kLaneMultiple;
+using tape::run_instruction;
 
 BatchEvaluator::BatchEvaluator(std::shared_ptr<const CompiledModel> model)
     : model_(std::move(model)), ctx_(model_->noise.get()) {
-  const compile::Tape& t = model_->tape;
+  const tape::Tape& t = model_->tape;
   regs_.assign(static_cast<size_t>(std::max(t.register_count, 1)) * kBatch, 0.0);
   for (const auto& [r, v] : t.constants) std::fill_n(regs_.begin() + static_cast<std::ptrdiff_t>(r) * kBatch, kBatch, v);
   scratch_.assign(static_cast<size_t>(t.lib_scratch + 1) * kBatch, 0.0);  // see run_instruction
@@ -22,15 +26,21 @@ BatchEvaluator::BatchEvaluator(std::shared_ptr<const CompiledModel> model)
 }
 
 void BatchEvaluator::evaluate(const double* coords, int n, double* out, std::uint32_t* errors) {
+  ctx_.messages.clear();
   for (int start = 0; start < n; start += kBatch) {
     int count = std::min(kBatch, n - start);
     run_batch(coords, n, start, count, out, n, errors);
   }
 }
 
+const char* BatchEvaluator::error_message(ErrorKind k) const {
+  if (k == ErrorKind::Overflow) return "a value came out infinite or not a number (it is clamped)";
+  return ctx_.messages.first[static_cast<int>(k)];
+}
+
 void BatchEvaluator::run_batch(const double* coords, int stride, int offset, int count, double* out,
                                int out_stride, std::uint32_t* errors) {
-  const compile::Tape& t = model_->tape;
+  const tape::Tape& t = model_->tape;
   double* regs = regs_.data();
   const int width = (count + kLaneMultiple - 1) / kLaneMultiple * kLaneMultiple;
   auto R = [&](int r) { return regs + static_cast<std::ptrdiff_t>(r) * kBatch; };

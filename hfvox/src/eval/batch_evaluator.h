@@ -5,18 +5,12 @@
 #include <memory>
 #include <vector>
 
-#include "compile/tape.h"
 #include "hfvox/hfvox.h"
-#include "lib/noise.h"
+#include "tape/compiled_model.h"
 
 namespace hfvox::eval {
 
-struct CompiledModel {
-  compile::Tape tape;
-  ObjectInfo info;
-  std::int64_t max_steps = 0;
-  std::unique_ptr<lib::NoiseTables> noise;
-};
+using tape::CompiledModel;
 
 class BatchEvaluator final : public Evaluator {
  public:
@@ -24,6 +18,7 @@ class BatchEvaluator final : public Evaluator {
 
   explicit BatchEvaluator(std::shared_ptr<const CompiledModel> model);
   void evaluate(const double* coords, int n, double* out, std::uint32_t* errors) override;
+  const char* error_message(ErrorKind k) const override;
 
  private:
   void run_batch(const double* coords, int stride, int offset, int count, double* out, int out_stride,

@@ -20,23 +20,31 @@
 #include <cmath>
 #include <limits>
 
+#include "hfvox/interval.h"
+
+namespace hfvox {
+
+// The ring operations, beside Interval itself so that argument-dependent lookup finds them.
+inline Interval operator-(const Interval& a) { return {-a.hi, -a.lo}; }
+
+inline Interval operator+(const Interval& a, const Interval& b) {
+  const double lo = a.lo + b.lo, hi = a.hi + b.hi;
+  if (std::isnan(lo) || std::isnan(hi)) return Interval::whole();
+  return {lo, hi};
+}
+inline Interval operator-(const Interval& a, const Interval& b) { return a + (-b); }
+
+inline Interval operator*(const Interval& a, const Interval& b) {
+  const double p1 = a.lo * b.lo, p2 = a.lo * b.hi, p3 = a.hi * b.lo, p4 = a.hi * b.hi;
+  if (std::isnan(p1) || std::isnan(p2) || std::isnan(p3) || std::isnan(p4)) return Interval::whole();
+  return {std::min(std::min(p1, p2), std::min(p3, p4)), std::max(std::max(p1, p2), std::max(p3, p4))};
+}
+
+}  // namespace hfvox
+
 namespace hfvox::interval {
 
-struct Interval {
-  double lo = 0.0, hi = 0.0;
-
-  static constexpr double kInf = std::numeric_limits<double>::infinity();
-  static constexpr Interval whole() { return {-kInf, kInf}; }
-  static constexpr Interval point(double v) { return {v, v}; }
-
-  bool is_whole() const { return lo == -kInf && hi == kInf; }
-  bool is_point() const { return lo == hi; }
-  bool finite() const { return std::isfinite(lo) && std::isfinite(hi); }
-  bool contains(double v) const { return lo <= v && v <= hi; }
-  double width() const { return hi - lo; }
-  double mid() const { return 0.5 * lo + 0.5 * hi; }
-  double magnitude() const { return std::max(std::fabs(lo), std::fabs(hi)); }  // max |v|
-};
+using hfvox::Interval;
 
 // [a, b] from two values in either order; NaN in either gives whole().
 inline Interval ordered(double a, double b) {
@@ -72,21 +80,6 @@ inline constexpr int kLibmUlps = 4;
 // pi rounded up, then a few ulps more: every computed angle (atan, atan2, asin, acos) lies in
 // [-kPiUp, kPiUp].
 inline constexpr double kPiUp = 3.1415926535897940;
-
-inline Interval operator-(const Interval& a) { return {-a.hi, -a.lo}; }
-
-inline Interval operator+(const Interval& a, const Interval& b) {
-  const double lo = a.lo + b.lo, hi = a.hi + b.hi;
-  if (std::isnan(lo) || std::isnan(hi)) return Interval::whole();
-  return {lo, hi};
-}
-inline Interval operator-(const Interval& a, const Interval& b) { return a + (-b); }
-
-inline Interval operator*(const Interval& a, const Interval& b) {
-  const double p1 = a.lo * b.lo, p2 = a.lo * b.hi, p3 = a.hi * b.lo, p4 = a.hi * b.hi;
-  if (std::isnan(p1) || std::isnan(p2) || std::isnan(p3) || std::isnan(p4)) return Interval::whole();
-  return {std::min(std::min(p1, p2), std::min(p3, p4)), std::max(std::max(p1, p2), std::max(p3, p4))};
-}
 
 // x * x over a (tighter than a * a: one variable, not two).
 inline Interval sqr(const Interval& a) {

@@ -24,6 +24,7 @@
 // (noise tables, error sink) comes through CallContext.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string_view>
 #include <vector>
@@ -52,6 +53,20 @@ struct ArrayRef {
   int size;
 };
 
+// The first message of each error kind raised since clear(), kept across calls so that the
+// evaluator can say what happened (hfvox.h's Evaluator::error_message).
+struct ErrorMessages {
+  std::array<const char*, kErrorKindCount> first{};
+  void note(ErrorKind kind, const char* what) {
+    const char*& m = first[static_cast<int>(kind)];
+    if (!m && what && *what) m = what;
+  }
+  void merge(const ErrorMessages& other) {
+    for (int k = 0; k < kErrorKindCount; ++k) note(static_cast<ErrorKind>(k), other.first[k]);
+  }
+  void clear() { first.fill(nullptr); }
+};
+
 // Where a library function reports a problem at one point. The evaluator counts errors per kind
 // and remembers the first point where each happened; the function still returns a finite value.
 class CallContext {
@@ -61,6 +76,7 @@ class CallContext {
   const NoiseTables* noise_tables() const { return noise_; }
   // `what` must be a string literal (static storage): e.g. "hfConvCurve: zero-length segment".
   void raise(ErrorKind kind, const char* what) {
+    messages.note(kind, what);
     if (!raised_) {
       raised_ = true;
       kind_ = kind;
@@ -70,7 +86,9 @@ class CallContext {
   bool raised() const { return raised_; }
   ErrorKind kind() const { return kind_; }
   const char* what() const { return what_; }
-  void clear() { raised_ = false; }
+  void clear() { raised_ = false; }  // before each call; keeps `messages`
+
+  ErrorMessages messages;  // every raise() since messages.clear()
 
  private:
   const NoiseTables* noise_;
@@ -102,15 +120,14 @@ class BatchContext {
   // `what` as for CallContext::raise: a string literal naming the function and the problem.
   void raise(int point, ErrorKind kind, const char* what) {
     errors_[point] |= 1u << static_cast<unsigned>(kind);
-    if (!what_) what_ = what;
+    messages.note(kind, what);
   }
-  // The message of the first raise() since construction, or nullptr.
-  const char* what() const { return what_; }
+
+  ErrorMessages messages;  // the first message of each kind raised in this batch
 
  private:
   const NoiseTables* noise_;
   std::uint32_t* errors_;
-  const char* what_ = nullptr;
 };
 
 // Writes out[0..n) for n >= 1 points. Only for functions without ArrayInOut parameters.

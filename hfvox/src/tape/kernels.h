@@ -19,9 +19,9 @@
 
 #include <cstdint>
 
-#include "compile/tape.h"
+#include "tape/tape.h"
 
-namespace hfvox::eval {
+namespace hfvox::tape {
 
 constexpr double kEps = 1e-6;
 
@@ -34,9 +34,9 @@ constexpr std::uint32_t error_bit(ErrorKind k) { return 1u << static_cast<unsign
 // kLaneMultiple); register r of lane i is regs[r * stride + i]. Library calls run only for
 // lanes below n whose guard is set. scratch holds (Tape::lib_scratch + 1) * stride doubles
 // (or is nullptr, for calls whose arguments are all constant: the constant folder).
-void run_instruction(const compile::Instr& in, double* regs, int stride, int width, int n,
+void run_instruction(const Instr& in, double* regs, int stride, int width, int n,
                      std::uint32_t* err, lib::CallContext& ctx, double* scratch);
 
 constexpr int kLaneMultiple = 8;
 
-}  // namespace hfvox::eval
+}  // namespace hfvox::tape

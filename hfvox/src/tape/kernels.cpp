@@ -1,4 +1,4 @@
-#include "eval/kernels.h"
+#include "tape/kernels.h"
 
 #include <emmintrin.h>
 #include <sleef.h>
@@ -6,10 +6,7 @@
 #include <cmath>
 #include <limits>
 
-namespace hfvox::eval {
-
-using compile::Instr;
-using compile::Op;
+namespace hfvox::tape {
 
 double hf_round(double v) {
   double c = std::ceil(v);
@@ -82,7 +79,7 @@ bool run_batch_call(const Instr& in, double* regs, int stride, int w, int n, std
   const int nargs = static_cast<int>(in.lib_args.size());
   if (nargs > 32 || w > kMaxBatchLanes) return false;
   int values = 0;
-  for (const compile::LibArg& arg : in.lib_args) {
+  for (const LibArg& arg : in.lib_args) {
     if (arg.in_out) return false;
     if (!arg.is_constant) values += arg.size;
   }
@@ -100,7 +97,7 @@ bool run_batch_call(const Instr& in, double* regs, int stride, int w, int n, std
   lib::BatchArg args[32];
   int v = 0;
   for (int k = 0; k < nargs; ++k) {
-    const compile::LibArg& arg = in.lib_args[k];
+    const LibArg& arg = in.lib_args[k];
     args[k].size = arg.size;
     if (arg.is_constant) {
       args[k].uniform = arg.constant.data();
@@ -122,6 +119,7 @@ bool run_batch_call(const Instr& in, double* regs, int stride, int w, int n, std
     if (n > 0) {
       lib::BatchContext bctx(ctx.noise_tables(), err);
       in.fn->batch(args, nargs, n, d, bctx);
+      ctx.messages.merge(bctx.messages);
     }
     for (int i = n; i < w; ++i) d[i] = 0.0;
     return true;
@@ -131,6 +129,7 @@ bool run_batch_call(const Instr& in, double* regs, int stride, int w, int n, std
   if (active > 0) {
     lib::BatchContext bctx(ctx.noise_tables(), errs);
     in.fn->batch(args, nargs, active, out, bctx);
+    ctx.messages.merge(bctx.messages);
   }
   for (int i = 0; i < w; ++i) d[i] = 0.0;
   for (int a = 0; a < active; ++a) {
@@ -346,7 +345,7 @@ void run_instruction(const Instr& in, double* regs, int stride, int w, int n, st
         }
         double* s = scratch;
         for (int k = 0; k < nargs; ++k) {
-          const compile::LibArg& arg = in.lib_args[k];
+          const LibArg& arg = in.lib_args[k];
           if (arg.is_constant && !arg.in_out) {
             refs[k] = {const_cast<double*>(arg.constant.data()), arg.size};
             continue;
@@ -365,7 +364,7 @@ void run_instruction(const Instr& in, double* regs, int stride, int w, int n, st
         d[i] = v;
         int o = 0;
         for (int k = 0; k < nargs; ++k) {
-          const compile::LibArg& arg = in.lib_args[k];
+          const LibArg& arg = in.lib_args[k];
           if (!arg.in_out) continue;
           for (int j = 0; j < arg.size; ++j) R(in.outs[o++])[i] = refs[k].data[j];
         }
@@ -382,4 +381,4 @@ void run_instruction(const Instr& in, double* regs, int stride, int w, int n, st
   }
 }
 
-}  // namespace hfvox::eval
+}  // namespace hfvox::tape

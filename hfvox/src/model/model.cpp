@@ -3,6 +3,7 @@
 
 #include "compile/compiler.h"
 #include "eval/batch_evaluator.h"
+#include "eval/interval_evaluator.h"
 #include "front/parser.h"
 #include "hfvox/hfvox.h"
 
@@ -30,7 +31,7 @@ std::vector<ObjectInfo> list_objects(std::string_view source, const std::string&
 }
 
 struct Model::Impl {
-  std::shared_ptr<eval::CompiledModel> compiled;
+  std::shared_ptr<tape::CompiledModel> compiled;
 };
 
 Model::Model(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -46,7 +47,7 @@ Model Model::compile(std::string_view source, const std::string& file_name, cons
         throw CompileError(file_name, p.objects[i].pos.line, p.objects[i].pos.column,
                            "object '" + p.objects[i].written_name + "' is defined twice");
   compile::CompiledObject c = compile::compile_object(p, options);
-  auto m = std::make_shared<eval::CompiledModel>();
+  auto m = std::make_shared<tape::CompiledModel>();
   m->tape = std::move(c.tape);
   m->info = c.info;
   m->max_steps = options.max_steps;
@@ -64,7 +65,7 @@ TapeStats Model::stats() const {
   s.instructions = impl_->compiled->tape.instruction_count();
   s.registers = impl_->compiled->tape.register_count;
   int calls = 0;
-  for (const auto& in : impl_->compiled->tape.code) calls += in.op == compile::Op::LibCall;
+  for (const auto& in : impl_->compiled->tape.code) calls += in.op == tape::Op::LibCall;
   s.library_calls = calls;
   return s;
 }
@@ -73,6 +74,10 @@ std::string Model::disassemble() const { return impl_->compiled->tape.disassembl
 
 std::unique_ptr<Evaluator> Model::make_evaluator() const {
   return std::make_unique<eval::BatchEvaluator>(impl_->compiled);
+}
+
+std::unique_ptr<IntervalEvaluator> Model::make_interval_evaluator() const {
+  return std::make_unique<eval::IntervalTapeEvaluator>(impl_->compiled);
 }
 
 }  // namespace hfvox

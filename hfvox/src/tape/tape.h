@@ -15,7 +15,7 @@
 
 #include "lib/library.h"
 
-namespace hfvox::compile {
+namespace hfvox::tape {
 
 enum class Op : std::uint8_t {
   // arithmetic
@@ -76,4 +76,4 @@ struct Tape {
   int instruction_count() const;  // without labels
 };
 
-}  // namespace hfvox::compile
+}  // namespace hfvox::tape

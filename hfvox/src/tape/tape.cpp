@@ -1,9 +1,9 @@
-#include "compile/tape.h"
+#include "tape/tape.h"
 
 #include <cstdio>
 #include <sstream>
 
-namespace hfvox::compile {
+namespace hfvox::tape {
 
 const char* op_name(Op op) {
   static const char* names[] = {
@@ -98,4 +98,4 @@ std::string Tape::disassemble() const {
   return o.str();
 }
 
-}  // namespace hfvox::compile
+}  // namespace hfvox::tape

@@ -1,0 +1,156 @@
+#include "eval/interval_evaluator.h"
+
+#include <algorithm>
+#include <cfloat>
+
+#include "eval/interval_ops.h"
+#include "interval/interval.h"
+
+namespace hfvox::eval {
+
+using tape::error_bit;
+using tape::Instr;
+using tape::Op;
+
+namespace {
+
+// The errors a library function without an inclusion function might raise: any of those the
+// library raises at all.
+constexpr std::uint32_t kAnyLibraryError =
+    error_bit(ErrorKind::DivisionByZero) | error_bit(ErrorKind::LogDomain) | error_bit(ErrorKind::SqrtDomain) |
+    error_bit(ErrorKind::AsinAcosDomain) | error_bit(ErrorKind::PowDomain) | error_bit(ErrorKind::IndexRange) |
+    error_bit(ErrorKind::Model);
+
+constexpr Interval kAnyFinite{-DBL_MAX, DBL_MAX};
+
+// What the library's saturation (registry.cpp) and the evaluator's output clamp make of a value:
+// an infinity becomes +-DBL_MAX; a NaN becomes a finite value (with an error, flagged here).
+Interval saturate(const Interval& v, std::uint32_t& may, ErrorKind nan_kind) {
+  if (v.is_whole()) {
+    may |= error_bit(nan_kind);
+    return kAnyFinite;
+  }
+  return {std::clamp(v.lo, -DBL_MAX, DBL_MAX), std::clamp(v.hi, -DBL_MAX, DBL_MAX)};
+}
+
+}  // namespace
+
+IntervalTapeEvaluator::IntervalTapeEvaluator(std::shared_ptr<const tape::CompiledModel> model)
+    : model_(std::move(model)), kernel_(model_->noise.get()), context_(model_->noise.get()) {
+  const tape::Tape& t = model_->tape;
+  regs_.assign(static_cast<size_t>(std::max(t.register_count, 1)), Interval{});
+  for (const auto& [r, v] : t.constants) regs_[r] = Interval::point(v);
+  size_t values = 0, nargs = 0;
+  for (const Instr& in : t.code)
+    if (in.op == Op::LibCall) {
+      size_t n = 0;
+      for (const tape::LibArg& a : in.lib_args) n += static_cast<size_t>(a.size);
+      values = std::max(values, n);
+      nargs = std::max(nargs, in.lib_args.size());
+    }
+  args_.resize(values);
+  refs_.resize(nargs);
+}
+
+std::uint32_t IntervalTapeEvaluator::evaluate(const Interval* box, Interval* out) {
+  const tape::Tape& t = model_->tape;
+  for (size_t d = 0; d < t.inputs.size(); ++d) regs_[t.inputs[d]] = box[d];
+  std::uint32_t may = 0;
+  std::int64_t steps = 0;
+  const size_t size = t.code.size();
+  for (size_t pc = 0; pc < size;) {
+    const Instr& in = t.code[pc];
+    switch (in.op) {
+      case Op::JumpIfNone:
+        pc = mask_truth(regs_[in.a]) == Truth::No ? static_cast<size_t>(in.imm) : pc + 1;
+        break;
+      case Op::LoopCond: {
+        Interval& active = regs_[in.dst];
+        Truth running = mask_truth(active);
+        if (running != Truth::No) {
+          const Truth cond = condition_truth(regs_[in.b]);
+          running = cond == Truth::No ? Truth::No : (running == Truth::Yes && cond == Truth::Yes) ? Truth::Yes : Truth::Maybe;
+        }
+        if (running != Truth::No && ++steps > model_->max_steps) {
+          may |= error_bit(ErrorKind::StepLimit);
+          running = Truth::No;
+        }
+        active = truth_interval(running);
+        pc = running == Truth::No ? static_cast<size_t>(in.imm) : pc + 1;
+        break;
+      }
+      case Op::CarryUpdate: {
+        const Truth m = mask_truth(regs_[in.a]);
+        if (m == Truth::Yes) regs_[in.dst] = regs_[in.b];
+        else if (m == Truth::Maybe) regs_[in.dst] = interval::hull(regs_[in.dst], regs_[in.b]);
+        ++pc;
+        break;
+      }
+      case Op::Jump: pc = static_cast<size_t>(in.imm); break;
+      case Op::Label: ++pc; break;
+      case Op::LibCall:
+        may |= call_library(in);
+        ++pc;
+        break;
+      default: {
+        std::uint32_t m = 0;
+        const Interval v = bound_operation(in, regs_.data(), kernel_, m);
+        if (in.guard < 0 || mask_truth(regs_[in.guard]) != Truth::No) may |= m;
+        if (in.dst >= 0) regs_[in.dst] = v;
+        ++pc;
+        break;
+      }
+    }
+  }
+  for (size_t o = 0; o < t.outputs.size(); ++o) {
+    const Interval& v = regs_[t.outputs[o]];
+    if (!v.finite()) may |= error_bit(ErrorKind::Overflow);  // an infinite or NaN output
+    out[o] = saturate(v, may, ErrorKind::Overflow);
+  }
+  return may;
+}
+
+// A library call over the box: its inclusion function on the argument intervals; points whose
+// guard is off do not call it and give 0 (as in the batch evaluator).
+std::uint32_t IntervalTapeEvaluator::call_library(const Instr& in) {
+  const Truth guard = in.guard < 0 ? Truth::Yes : mask_truth(regs_[in.guard]);
+  const int nargs = static_cast<int>(in.lib_args.size());
+  if (guard == Truth::No) {
+    regs_[in.dst] = Interval::point(0.0);
+    for (int o : in.outs) regs_[o] = Interval::point(0.0);
+    return 0;
+  }
+  Interval* v = args_.data();
+  for (int k = 0; k < nargs; ++k) {
+    const tape::LibArg& arg = in.lib_args[k];
+    refs_[k] = {v, arg.size};
+    for (int j = 0; j < arg.size; ++j)
+      *v++ = arg.is_constant ? Interval::point(arg.constant[j]) : regs_[in.list[arg.first + j]];
+  }
+  std::uint32_t may = 0;
+  Interval r;
+  if (in.fn->interval) {
+    context_.clear();
+    r = in.fn->interval(refs_.data(), nargs, context_);
+    may = context_.may_raise_bits();
+  } else {
+    r = kAnyFinite;
+    may = kAnyLibraryError;
+    for (int k = 0; k < nargs; ++k)
+      if (in.lib_args[k].in_out) std::fill_n(refs_[k].data, refs_[k].size, kAnyFinite);
+  }
+  const bool some_off = guard == Truth::Maybe;
+  auto settle = [&](const Interval& x) {
+    const Interval s = saturate(x, may, ErrorKind::Model);
+    return some_off ? interval::hull(s, 0.0) : s;
+  };
+  regs_[in.dst] = settle(r);
+  size_t o = 0;
+  for (int k = 0; k < nargs; ++k) {
+    if (!in.lib_args[k].in_out) continue;
+    for (int j = 0; j < refs_[k].size; ++j) regs_[in.outs[o++]] = settle(refs_[k].data[j]);
+  }
+  return may;
+}
+
+}  // namespace hfvox::eval

@@ -1,0 +1,44 @@
+// Runs a tape over boxes instead of points: every register holds an interval that contains the
+// register's value at every point of the box (see hfvox.h's IntervalEvaluator for the promise,
+// eval/interval_ops.h for how each operation is bounded). A sibling of the batch evaluator over
+// the same tape; one per thread (it owns its registers).
+//
+// Control flow, where the points of a box may take different ways:
+//   if      a branch whose mask is surely 0 is skipped; otherwise it runs (over the whole box:
+//           a superset of the points that take it) and Select merges both sides: the taken one,
+//           or the hull of both where the mask may be either
+//   while   iterated as the batch evaluator iterates a batch: the active mask is an interval,
+//           carried variables become the hull of their old and new values where some points
+//           have stopped, and the loop ends when no point may still run. The step counter is
+//           the same for every point still running, so past --max-steps every one of them
+//           stops with a step-limit error, as at points
+//   library calls go to the function's inclusion function (library.h's IntervalFn), or are
+//           assumed to give any value and any error when it has none
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "eval/point_kernel.h"
+#include "hfvox/hfvox.h"
+#include "tape/compiled_model.h"
+
+namespace hfvox::eval {
+
+class IntervalTapeEvaluator final : public IntervalEvaluator {
+ public:
+  explicit IntervalTapeEvaluator(std::shared_ptr<const tape::CompiledModel> model);
+  std::uint32_t evaluate(const Interval* box, Interval* out) override;
+
+ private:
+  std::uint32_t call_library(const tape::Instr& in);
+
+  std::shared_ptr<const tape::CompiledModel> model_;
+  std::vector<Interval> regs_;
+  std::vector<Interval> args_;  // a library call's argument values
+  std::vector<lib::IntervalRef> refs_;
+  PointKernel kernel_;
+  lib::IntervalContext context_;
+};
+
+}  // namespace hfvox::eval
