@@ -98,10 +98,12 @@ int run_slice(const std::vector<std::string>& args) {
   job.range = sopt.range;
   job.time = sopt.time;
   job.threads = threads;
-  ProgressBar bar("hfvox slice " + prefix, sopt.quiet);
+  ProgressBar bar("hfvox slice " + prefix, grid.voxel_count(), sopt.quiet);
   job.progress = [&](double x) { bar.update(x); };
-  const volume::VoxelizeStats st = voxelize_model(sm, model, job, vol);
+  volume::DenseVolumeSink sink(vol);
+  const volume::VoxelizeStats st = voxelize_model(sm, model, job, sink);
   bar.finish();
+  refuse_if_every_sample_failed(names.front(), st);
   volume::write_slice_images(vol, names);
   const std::string what = names.front() + " .. " + names.back();
   if (!sopt.quiet) std::printf("%s\n", summary_line(what, grid, sm.quantity, sopt.range, st, threads).c_str());

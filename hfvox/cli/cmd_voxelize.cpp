@@ -40,9 +40,13 @@ const char* kHelp =
     "  --frames F        a time series: OUT_0000 ... OUT_{F-1} at times T0 + i (T1-T0)/(F-1), one\n"
     "                    OUT.inc (adds NAME_Frames, NAME_Time_Range, macro NAME_File_At(I))\n"
     "  --time-range T0,T1  the times of the series (default 0,1)\n"
+    "  --dense           evaluate every sample (default: blocks whose interval bounds prove that all\n"
+    "                    their samples store one value are filled without evaluation; the file is\n"
+    "                    the same, bit for bit)\n"
     "Time is x[4] of a 4-D object; for a 3-D object it goes into a[K] with --time-param K.\n"
     "Exit codes: 0 done (run-time errors of the model are counted in the summary), 1 failure while\n"
-    "writing, 2 bad arguments or an unusable model (nothing written).\n\n";
+    "sampling or writing (a runaway loop, every sample a run-time error: that volume is not written),\n"
+    "2 bad arguments or an unusable model (nothing written).\n\n";
 
 int run_voxelize(const std::vector<std::string>& args) {
   ArgReader r(args);
@@ -53,6 +57,7 @@ int run_voxelize(const std::vector<std::string>& args) {
   int frames = 0;
   double t0 = 0.0, t1 = 1.0;
   bool time_range_given = false;
+  bool dense = false;
   while (!r.done()) {
     std::string a = r.next();
     if (a == "--help" || a == "-h") {
@@ -71,6 +76,8 @@ int run_voxelize(const std::vector<std::string>& args) {
       auto parsed = volume::parse_volume_format(f);
       if (!parsed) throw UsageError("--format: unknown format '" + f + "' (known: " + volume::kVolumeFormatNames + ")");
       format = *parsed;
+    } else if (a == "--dense") {
+      dense = true;
     } else if (a == "--frames") {
       frames = static_cast<int>(parse_int(r.value(a), "--frames", 1, 9999));
     } else if (a == "--time-range") {
@@ -109,9 +116,13 @@ int run_voxelize(const std::vector<std::string>& args) {
   }
   if (write_inc) check_output_path(inc_path, {model_path});
 
-  check_memory(volume::memory_estimate(format, grid.voxel_count()), sopt.max_memory,
-               "a " + std::to_string(grid.res[0]) + "x" + std::to_string(grid.res[1]) + "x" +
-                   std::to_string(grid.res[2]) + " " + volume::volume_format_name(format) + " volume");
+  const std::string what_volume = "a " + std::to_string(grid.res[0]) + "x" + std::to_string(grid.res[1]) + "x" +
+                                  std::to_string(grid.res[2]) + " " + volume::volume_format_name(format) + " volume";
+  // A DF3 volume is dense: refused before any work. A VDB grid grows with the occupied blocks
+  // only: its sink refuses it while sampling, once it would exceed the limit.
+  const MemoryLimit limit = memory_limit(sopt.max_memory);
+  if (format != volume::VolumeFormat::Vdb)
+    check_memory(volume::memory_estimate(format, grid.voxel_count()), sopt.max_memory, what_volume);
 
   const SamplingModel sm = load_sampling_model(model_path, copt, sopt, frames > 0);
   const int threads = thread_count(sopt);
@@ -120,24 +131,34 @@ int run_voxelize(const std::vector<std::string>& args) {
   for (int f = 0; f < (frames ? frames : 1); ++f) {
     const double t = frames ? (frames > 1 ? t0 + (t1 - t0) * f / (frames - 1) : t0) : sopt.time;
     Model model = compile_at_time(sm, sopt, t);
-    npr::Volume vol(grid.res[0], grid.res[1], grid.res[2], volume::df3_format(format));
     volume::VoxelizeJob job;
     job.grid = grid;
     job.quantity = sm.quantity;
     job.range = sopt.range;
     job.time = t;
     job.threads = threads;
-    ProgressBar bar("hfvox voxelize " + volume::base_name(outputs[f]), sopt.quiet);
+    job.dense = dense;
+    ProgressBar bar("hfvox voxelize " + volume::base_name(outputs[f]), grid.voxel_count(), sopt.quiet);
     job.progress = [&](double x) { bar.update(x); };
-    const volume::VoxelizeStats st = voxelize_model(sm, model, job, vol);
-    bar.finish();
-    if (format == volume::VolumeFormat::Vdb)
-      volume::write_vdb_file(outputs[f], vol, grid, "hfvox " + cmd);
-    else
+    volume::VoxelizeStats st;
+    if (format == volume::VolumeFormat::Vdb) {
+      volume::VdbGridSink sink(grid, limit.bytes,
+                               what_volume + ": its grid needs more than " + limit.describe() + "; nothing written");
+      st = voxelize_model(sm, model, job, sink);
+      bar.finish();
+      refuse_if_every_sample_failed(outputs[f], st);
+      sink.write(outputs[f], "hfvox " + cmd);
+    } else {
+      npr::Volume vol(grid.res[0], grid.res[1], grid.res[2], volume::df3_format(format));
+      volume::DenseVolumeSink sink(vol);
+      st = voxelize_model(sm, model, job, sink);
+      bar.finish();
+      refuse_if_every_sample_failed(outputs[f], st);
       npr::writeDf3File(outputs[f], vol);
-    if (!sopt.quiet) std::printf("%s\n", summary_line(outputs[f], grid, sm.quantity, sopt.range, st, threads).c_str());
-    else if (st.any_error())
-      std::fprintf(stderr, "%s\n", summary_line(outputs[f], grid, sm.quantity, sopt.range, st, threads).c_str());
+    }
+    const std::string summary = summary_line(outputs[f], grid, sm.quantity, sopt.range, st, threads);
+    if (!sopt.quiet) std::printf("%s\n", summary.c_str());
+    else if (st.any_error()) std::fprintf(stderr, "%s\n", summary.c_str());
     std::fflush(stdout);
   }
 

@@ -1,5 +1,6 @@
 #include "volume_options.h"
 
+#include <chrono>
 #include <unistd.h>
 
 #include <cstdio>
@@ -156,7 +157,7 @@ SamplingModel load_sampling_model(const std::string& path, const CompileOptions&
 }
 
 volume::VoxelizeStats voxelize_model(const SamplingModel& m, const Model& model, const volume::VoxelizeJob& job,
-                                     npr::Volume& out) {
+                                     volume::VoxelSink& out) {
   try {
     return volume::voxelize(model, job, out);
   } catch (const volume::StepLimitError& e) {
@@ -193,17 +194,24 @@ void check_output_path(const std::string& out, const std::vector<std::string>& i
   }
 }
 
+MemoryLimit memory_limit(std::uint64_t option) {
+  if (option) return {option, "--max-memory"};
+  return {volume::physical_memory_bytes() / 2, "half of the physical memory"};
+}
+
+std::string MemoryLimit::describe() const {
+  char buf[120];
+  std::snprintf(buf, sizeof buf, "the limit of %.0f MiB (%s)", double(bytes) / 1048576.0, how.c_str());
+  return buf;
+}
+
 void check_memory(std::uint64_t estimate, std::uint64_t limit, const std::string& what) {
-  std::string how = "--max-memory";
-  if (limit == 0) {
-    limit = volume::physical_memory_bytes() / 2;
-    how = "half of the physical memory";
-    if (limit == 0) return;
-  }
-  if (estimate > limit) {
+  const MemoryLimit m = memory_limit(limit);
+  if (m.bytes == 0) return;  // unknown
+  if (estimate > m.bytes) {
     char buf[200];
-    std::snprintf(buf, sizeof buf, "%s needs about %.0f MiB, more than the limit of %.0f MiB (%s)", what.c_str(),
-                  double(estimate) / 1048576.0, double(limit) / 1048576.0, how.c_str());
+    std::snprintf(buf, sizeof buf, "%s needs about %.0f MiB, more than %s", what.c_str(), double(estimate) / 1048576.0,
+                  m.describe().c_str());
     throw UsageError(buf);
   }
 }
@@ -234,21 +242,42 @@ std::string command_line(const std::string& command, const std::vector<std::stri
   return line;
 }
 
-ProgressBar::ProgressBar(std::string label, bool quiet)
-    : label_(std::move(label)), enabled_(!quiet && ::isatty(STDERR_FILENO)) {}
+ProgressBar::ProgressBar(std::string label, std::uint64_t total, bool quiet)
+    : label_(std::move(label)), total_(total), enabled_(!quiet && ::isatty(STDERR_FILENO)),
+      start_(std::chrono::steady_clock::now()) {
+  // HFVOX_PROGRESS_AFTER=S: show the bar after S seconds instead of 2 (the tests use 0).
+  if (const char* after = std::getenv("HFVOX_PROGRESS_AFTER")) delay_ = std::max(0.0, std::atof(after));
+}
 
 ProgressBar::~ProgressBar() { finish(); }
 
+namespace {
+// 8400000 -> "8.4M"
+std::string short_count(double v) {
+  char buf[32];
+  if (v >= 1e9) std::snprintf(buf, sizeof buf, "%.1fG", v / 1e9);
+  else if (v >= 1e6) std::snprintf(buf, sizeof buf, "%.1fM", v / 1e6);
+  else if (v >= 1e3) std::snprintf(buf, sizeof buf, "%.1fk", v / 1e3);
+  else std::snprintf(buf, sizeof buf, "%.0f", v);
+  return buf;
+}
+}  // namespace
+
 void ProgressBar::update(double fraction) {
   if (!enabled_) return;
-  const int percent = static_cast<int>(fraction * 100.0);
-  if (percent == last_) return;
-  last_ = percent;
-  constexpr int kWidth = 40;
-  const int filled = static_cast<int>(fraction * kWidth);
-  std::string bar(filled, '=');
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  if (elapsed < delay_) return;
+  const int permille = static_cast<int>(fraction * 1000.0);
+  if (permille == last_) return;
+  last_ = permille;
+  constexpr int kWidth = 30;
+  std::string bar(static_cast<size_t>(fraction * kWidth), '=');
   bar.resize(kWidth, ' ');
-  std::fprintf(stderr, "\r%s [%s] %3d%%", label_.c_str(), bar.c_str(), percent);
+  const double done = fraction * double(total_), rate = elapsed > 0 ? done / elapsed : 0.0;
+  char left[32] = "";
+  if (rate > 0 && fraction < 1.0) std::snprintf(left, sizeof left, ", %.0f s left", (double(total_) - done) / rate);
+  std::fprintf(stderr, "\r%s [%s] %5.1f%% %s/%s samples, %s/s%s\033[K", label_.c_str(), bar.c_str(), fraction * 100.0,
+               short_count(done).c_str(), short_count(double(total_)).c_str(), short_count(rate).c_str(), left);
   std::fflush(stderr);
 }
 
@@ -259,29 +288,50 @@ void ProgressBar::finish() {
   last_ = -1;
 }
 
-std::string summary_line(const std::string& out, const volume::SampleGrid& g, const volume::SampledQuantity& q,
-                         const volume::ValueRange& range, const volume::VoxelizeStats& st, int threads) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "%s: %dx%dx%d = %llu voxels of %s in %.3f s (%.1f ns/voxel, %d thread%s); values min %.6g max %.6g "
-                "mean %.6g; clamped %llu below %g, %llu above %g; run-time errors: ",
-                out.c_str(), g.res[0], g.res[1], g.res[2], static_cast<unsigned long long>(st.voxels),
-                q.describe().c_str(), st.seconds, st.voxels ? st.seconds * 1e9 / double(st.voxels) : 0.0, threads,
-                threads == 1 ? "" : "s", st.min, st.max, st.mean, static_cast<unsigned long long>(st.clamped_low),
-                range.lo, static_cast<unsigned long long>(st.clamped_high), range.hi);
-  std::string line = buf;
-  if (!st.any_error()) return line + "none";
-  bool first = true;
+void refuse_if_every_sample_failed(const std::string& out, const volume::VoxelizeStats& st) {
+  if (st.voxels == 0 || st.points_with_errors < st.voxels) return;
+  throw std::runtime_error(out + ": every one of the " + std::to_string(st.voxels) +
+                           " samples raised a run-time error (" + error_text(st) + "); nothing written");
+}
+
+std::string error_text(const volume::VoxelizeStats& st) {
+  if (!st.any_error()) return "none";
+  std::string line;
+  char buf[160];
   for (int k = 0; k < kErrorKindCount; ++k) {
     if (!st.errors[k]) continue;
     const auto& p = st.first_error[k];
-    std::snprintf(buf, sizeof buf, "%s%llu %s (first at %.9g, %.9g, %.9g)", first ? "" : ", ",
-                  static_cast<unsigned long long>(st.errors[k]), error_kind_name(static_cast<ErrorKind>(k)), p[0],
-                  p[1], p[2]);
+    if (!line.empty()) line += ", ";
+    line += std::to_string(st.errors[k]) + " " + error_kind_name(static_cast<ErrorKind>(k)) + " (";
+    if (!st.first_error_message[k].empty()) line += st.first_error_message[k] + "; ";
+    std::snprintf(buf, sizeof buf, "first at %.9g, %.9g, %.9g)", p[0], p[1], p[2]);
     line += buf;
-    first = false;
   }
   return line;
+}
+
+std::string summary_line(const std::string& out, const volume::SampleGrid& g, const volume::SampledQuantity& q,
+                         const volume::ValueRange& range, const volume::VoxelizeStats& st, int threads) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%s: %dx%dx%d = %llu voxels of %s in %.3f s (%.1f ns/voxel, %d thread%s); ", out.c_str(),
+                g.res[0], g.res[1], g.res[2], static_cast<unsigned long long>(st.voxels), q.describe().c_str(),
+                st.seconds, st.voxels ? st.seconds * 1e9 / double(st.voxels) : 0.0, threads, threads == 1 ? "" : "s");
+  std::string line = buf;
+  if (st.evaluated == st.voxels && st.interval_evaluations == 0) {
+    std::snprintf(buf, sizeof buf, "values min %.6g max %.6g mean %.6g; ", st.min, st.max, st.mean);
+  } else {
+    std::snprintf(buf, sizeof buf,
+                  "culled %.1f%% of the samples, %llu leaf blocks evaluated (%llu interval bounds); values of the "
+                  "%llu evaluated samples min %.6g max %.6g mean %.6g; ",
+                  st.voxels ? 100.0 * double(st.culled()) / double(st.voxels) : 0.0,
+                  static_cast<unsigned long long>(st.leaf_blocks), static_cast<unsigned long long>(st.interval_evaluations),
+                  static_cast<unsigned long long>(st.evaluated), st.min, st.max, st.mean);
+  }
+  line += buf;
+  std::snprintf(buf, sizeof buf, "clamped %llu below %g, %llu above %g; run-time errors: ",
+                static_cast<unsigned long long>(st.clamped_low), range.lo, static_cast<unsigned long long>(st.clamped_high),
+                range.hi);
+  return line + buf + error_text(st);
 }
 
 }  // namespace hfvox::cli

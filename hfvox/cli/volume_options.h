@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "options.h"
 #include "volume/sample_grid.h"
 #include "volume/sampled_quantity.h"
+#include "volume/voxel_sink.h"
 #include "volume/voxelizer.h"
 
 namespace hfvox::cli {
@@ -59,11 +61,25 @@ Model compile_at_time(const SamplingModel& m, const SamplingOptions& s, double t
 // volume::voxelize, with a step-limit stop reported as "MODEL.hf: object ...: a loop ran past
 // the step limit (N iterations per point) at (x, y, z); ..." (exit 1, nothing written).
 volume::VoxelizeStats voxelize_model(const SamplingModel& m, const Model& model, const volume::VoxelizeJob& job,
-                                     npr::Volume& out);
+                                     volume::VoxelSink& out);
+// The run-time errors of a voxelize: "8000 model (hfConvCurve: a segment has zero length; first
+// at 0, 0, 0), ..." or "none".
+std::string error_text(const volume::VoxelizeStats& st);
+// Throws std::runtime_error (exit 1) when every sample raised an error: such a volume is not
+// worth writing.
+void refuse_if_every_sample_failed(const std::string& out, const volume::VoxelizeStats& st);
 
 // Output checks made before any work: the folder exists and is writable, and the path is not
 // one of the inputs. Throw UsageError.
 void check_output_path(const std::string& out, const std::vector<std::string>& inputs);
+// The memory a volume may take: --max-memory B, or (0) half of the physical memory (0 when
+// that cannot be found out: no limit).
+struct MemoryLimit {
+  std::uint64_t bytes = 0;
+  std::string how;
+  std::string describe() const;  // "the limit of N MiB (--max-memory)"
+};
+MemoryLimit memory_limit(std::uint64_t max_memory_option);
 // Refuses a volume whose estimate exceeds the limit (0: half of physical memory).
 void check_memory(std::uint64_t estimate, std::uint64_t limit, const std::string& what);
 
@@ -72,17 +88,21 @@ int thread_count(const SamplingOptions& s);
 // The arguments as one line, quoted where needed (for the .inc's first line).
 std::string command_line(const std::string& command, const std::vector<std::string>& args);
 
-// A progress bar on stderr, drawn only when stderr is a terminal and not quiet.
+// A progress bar on stderr (done/total samples, rate, time left), drawn only when stderr is a
+// terminal, not quiet, and the work has taken more than 2 s (short runs stay silent).
 class ProgressBar {
  public:
-  ProgressBar(std::string label, bool quiet);
+  ProgressBar(std::string label, std::uint64_t total_samples, bool quiet);
   ~ProgressBar();
   void update(double fraction);
   void finish();
 
  private:
   std::string label_;
+  std::uint64_t total_;
   bool enabled_;
+  std::chrono::steady_clock::time_point start_;
+  double delay_ = 2.0;
   int last_ = -1;
 };
 

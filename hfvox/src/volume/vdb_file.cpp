@@ -1,8 +1,9 @@
 #include "volume/vdb_file.h"
 
 #include <openvdb/openvdb.h>
-#include <openvdb/tools/Dense.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
@@ -22,33 +23,135 @@ void init_vdb() {
 
 }  // namespace
 
-void write_vdb_file(const std::string& path, const npr::Volume& volume, const SampleGrid& grid,
-                    const std::string& description) {
-  init_vdb();
-  if (grid.centring != SampleCentring::Voxel || volume.nx() != grid.res[0] || volume.ny() != grid.res[1] ||
-      volume.nz() != grid.res[2])
-    throw std::invalid_argument(path + ": the VDB grid needs a voxel-centred grid of the volume's size");
-  std::vector<float> dense(volume.sampleCount());
-  for (std::size_t n = 0; n < dense.size(); ++n) dense[n] = float(volume.density(n));
-  // npr's layout is x fastest, which openvdb calls LayoutXYZ.
-  const openvdb::CoordBBox bbox(openvdb::Coord(0, 0, 0),
-                                openvdb::Coord(volume.nx() - 1, volume.ny() - 1, volume.nz() - 1));
-  openvdb::tools::Dense<float, openvdb::tools::LayoutXYZ> view(bbox, dense.data());
-  openvdb::FloatGrid::Ptr g = openvdb::FloatGrid::create(0.0f);
-  openvdb::tools::copyFromDense(view, *g, 0.0f);  // zeros stay inactive background
-  g->setName("density");
-  g->setGridClass(openvdb::GRID_FOG_VOLUME);
+// ---- the sparse grid ----
+
+namespace {
+
+constexpr int kLeaf = 8;  // openvdb::FloatTree's leaf nodes: 8³ voxels
+
+openvdb::math::Transform::Ptr grid_transform(const SampleGrid& grid) {
   const Box3& b = grid.box;
   const openvdb::Vec3d size((b.hi[0] - b.lo[0]) / grid.res[0], (b.hi[1] - b.lo[1]) / grid.res[1],
                             (b.hi[2] - b.lo[2]) / grid.res[2]);
   openvdb::math::Transform::Ptr xf = openvdb::math::Transform::createLinearTransform(1.0);
   xf->postScale(size);
   xf->postTranslate(openvdb::Vec3d(b.lo[0], b.lo[1], b.lo[2]) + 0.5 * size);
-  g->setTransform(xf);
-  g->insertMeta("description", openvdb::StringMetadata(description));
-  dense.clear();
-  dense.shrink_to_fit();
+  return xf;
+}
 
+// The aligned 8³ region holding sample (i, j, k), cut to the grid.
+SampleBlock region_of(int i, int j, int k, const std::array<int, 3>& res) {
+  SampleBlock r;
+  const int at[3] = {i, j, k};
+  for (int a = 0; a < 3; ++a) {
+    r.lo[a] = at[a] / kLeaf * kLeaf;
+    r.hi[a] = std::min(res[a], r.lo[a] + kLeaf);
+  }
+  return r;
+}
+
+}  // namespace
+
+struct VdbGridSink::Impl {
+  SampleGrid grid;
+  std::uint64_t max_bytes = 0;
+  std::string over_budget;
+  std::atomic<std::uint64_t> leaf_bytes{0};
+  std::vector<openvdb::FloatTree::Ptr> trees;  // one per worker, merged by finish()
+  openvdb::FloatGrid::Ptr result;
+
+  // One whole region's samples (value(i, j, k) for sample lo + (i, j, k)) into a tree.
+  template <class Value>
+  void put_region(openvdb::FloatTree& tree, const SampleBlock& r, Value value) {
+    bool all_zero = true, all_same = true;
+    const float first = value(0, 0, 0);
+    for (int k = 0; k < r.size(2); ++k)
+      for (int j = 0; j < r.size(1); ++j)
+        for (int i = 0; i < r.size(0); ++i) {
+          const float v = value(i, j, k);
+          all_zero &= v == 0.0f;
+          all_same &= v == first;
+        }
+    if (all_zero) return;
+    const openvdb::Coord origin(r.lo[0], r.lo[1], r.lo[2]);
+    if (all_same && r.count() == std::size_t(kLeaf) * kLeaf * kLeaf) {
+      tree.addTile(1, origin, first, true);
+      return;
+    }
+    using Leaf = openvdb::FloatTree::LeafNodeType;
+    if (max_bytes && leaf_bytes.fetch_add(sizeof(Leaf)) + sizeof(Leaf) > max_bytes) throw std::runtime_error(over_budget);
+    auto* leaf = new Leaf(origin, 0.0f, false);
+    for (int k = 0; k < r.size(2); ++k)
+      for (int j = 0; j < r.size(1); ++j)
+        for (int i = 0; i < r.size(0); ++i) {
+          const float v = value(i, j, k);
+          if (v != 0.0f) leaf->setValueOn(openvdb::Coord(r.lo[0] + i, r.lo[1] + j, r.lo[2] + k), v);
+        }
+    tree.addLeaf(leaf);
+  }
+};
+
+VdbGridSink::VdbGridSink(const SampleGrid& grid, std::uint64_t max_bytes, std::string over_budget)
+    : impl_(std::make_unique<Impl>()) {
+  init_vdb();
+  if (grid.centring != SampleCentring::Voxel)
+    throw std::invalid_argument("a VDB grid needs voxel-centred samples");
+  impl_->grid = grid;
+  impl_->max_bytes = max_bytes;
+  impl_->over_budget = std::move(over_budget);
+}
+
+VdbGridSink::~VdbGridSink() = default;
+
+void VdbGridSink::begin(int workers) {
+  impl_->trees.clear();
+  for (int w = 0; w < workers; ++w) impl_->trees.push_back(std::make_shared<openvdb::FloatTree>(0.0f));
+  impl_->result.reset();
+}
+
+void VdbGridSink::fill(int worker, const SampleBlock& b, double d) {
+  const float v = float(d);
+  if (v == 0.0f) return;  // the background
+  for (int k = b.lo[2]; k < b.hi[2]; k += kLeaf)
+    for (int j = b.lo[1]; j < b.hi[1]; j += kLeaf)
+      for (int i = b.lo[0]; i < b.hi[0]; i += kLeaf) {
+        SampleBlock r = region_of(i, j, k, impl_->grid.res);
+        for (int a = 0; a < 3; ++a) {
+          r.lo[a] = std::max(r.lo[a], b.lo[a]);
+          r.hi[a] = std::min(r.hi[a], b.hi[a]);
+        }
+        const SampleBlock whole = region_of(i, j, k, impl_->grid.res);
+        if (r.count() != whole.count())
+          throw std::logic_error("VdbGridSink::fill: a block that cuts an 8³ region");
+        impl_->put_region(*impl_->trees[worker], whole, [v](int, int, int) { return v; });
+      }
+}
+
+void VdbGridSink::store(int worker, const SampleBlock& b, const double* d) {
+  const SampleBlock r = region_of(b.lo[0], b.lo[1], b.lo[2], impl_->grid.res);
+  if (r.lo != b.lo || r.hi != b.hi) throw std::logic_error("VdbGridSink::store: a block that is not one 8³ region");
+  const int nx = b.size(0), ny = b.size(1);
+  impl_->put_region(*impl_->trees[worker], r,
+                    [&](int i, int j, int k) { return float(d[(std::size_t(k) * ny + j) * nx + i]); });
+}
+
+void VdbGridSink::finish() {
+  openvdb::FloatTree::Ptr tree = impl_->trees.empty() ? std::make_shared<openvdb::FloatTree>(0.0f) : impl_->trees[0];
+  for (std::size_t w = 1; w < impl_->trees.size(); ++w) tree->merge(*impl_->trees[w]);  // disjoint regions
+  impl_->trees.clear();
+  openvdb::FloatGrid::Ptr g = openvdb::FloatGrid::create(tree);
+  g->setName("density");
+  g->setGridClass(openvdb::GRID_FOG_VOLUME);
+  g->setTransform(grid_transform(impl_->grid));
+  impl_->result = g;
+}
+
+std::size_t VdbGridSink::leaf_nodes() const { return impl_->result ? impl_->result->tree().leafCount() : 0; }
+
+void VdbGridSink::write(const std::string& path, const std::string& description) const {
+  if (!impl_->result) throw std::logic_error("VdbGridSink::write before finish()");
+  openvdb::GridBase::Ptr g = impl_->result->copyGrid();  // shares the tree; its own metadata
+  g->insertMeta("description", openvdb::StringMetadata(description));
   write_atomically(path, [&](const std::string& tmp) {
     try {
       openvdb::io::File file(tmp);
@@ -58,6 +161,28 @@ void write_vdb_file(const std::string& path, const npr::Volume& volume, const Sa
       throw std::runtime_error(path + ": cannot write the VDB file: " + e.what());
     }
   });
+}
+
+void write_vdb_file(const std::string& path, const npr::Volume& volume, const SampleGrid& grid,
+                    const std::string& description) {
+  if (grid.centring != SampleCentring::Voxel || volume.nx() != grid.res[0] || volume.ny() != grid.res[1] ||
+      volume.nz() != grid.res[2])
+    throw std::invalid_argument(path + ": the VDB grid needs a voxel-centred grid of the volume's size");
+  VdbGridSink sink(grid);
+  sink.begin(1);
+  std::vector<double> d(std::size_t(kLeaf) * kLeaf * kLeaf);
+  for (int k = 0; k < grid.res[2]; k += kLeaf)
+    for (int j = 0; j < grid.res[1]; j += kLeaf)
+      for (int i = 0; i < grid.res[0]; i += kLeaf) {
+        const SampleBlock r = region_of(i, j, k, grid.res);
+        std::size_t n = 0;
+        for (int z = r.lo[2]; z < r.hi[2]; ++z)
+          for (int y = r.lo[1]; y < r.hi[1]; ++y)
+            for (int x = r.lo[0]; x < r.hi[0]; ++x) d[n++] = volume.density(x, y, z);
+        sink.store(0, r, d.data());
+      }
+  sink.finish();
+  sink.write(path, description);
 }
 
 bool looks_like_vdb(const void* data, std::size_t size) {

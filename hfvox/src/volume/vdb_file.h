@@ -6,13 +6,45 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "npr/volume.h"
 #include "volume/sample_grid.h"
+#include "volume/voxel_sink.h"
 
 namespace hfvox::volume {
+
+// The samples of a voxel-centred grid built straight into a sparse OpenVDB tree: memory follows
+// the occupied 8³ leaf nodes, not the resolution. Each aligned 8³ region of samples becomes
+// nothing when all its samples are 0 (inactive background), an active tile when it lies wholly
+// inside the grid and all its samples are one non-zero value, else a leaf node whose non-zero
+// samples are active. The tree therefore depends only on the samples, not on which worker
+// computed which block or whether a block was filled or evaluated.
+class VdbGridSink final : public VoxelSink {
+ public:
+  // `grid` must be voxel-centred (else std::invalid_argument). With max_bytes > 0, the leaf
+  // nodes may take that much memory in all: beyond it store() throws std::runtime_error with
+  // `over_budget` as its message.
+  explicit VdbGridSink(const SampleGrid& grid, std::uint64_t max_bytes = 0, std::string over_budget = "");
+  ~VdbGridSink() override;
+  npr::SampleType sample_type() const override { return npr::SampleType::Float32; }
+  void begin(int workers) override;
+  void fill(int worker, const SampleBlock& block, double d) override;
+  // The block must lie inside one aligned 8³ region (voxelize's leaves do).
+  void store(int worker, const SampleBlock& block, const double* densities) override;
+  void finish() override;
+
+  // After finish(): the grid as a file, atomically. Throws std::runtime_error naming the path.
+  void write(const std::string& path, const std::string& description) const;
+  std::size_t leaf_nodes() const;  // after finish()
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 // Writes `volume` (any sample type; its densities are stored) as a VDB file, atomically.
 // `grid` must be voxel-centred with the volume's size. Throws std::runtime_error naming the path.

@@ -7,10 +7,15 @@
 #include <cstdio>
 #include <exception>
 #include <limits>
+#include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 #include <vector>
+
+#include "volume/block_culling.h"
+#include "volume/sample_encoding.h"
 
 namespace hfvox::volume {
 
@@ -22,17 +27,10 @@ bool VoxelizeStats::any_error() const {
 
 namespace {
 
-constexpr int kPointsPerCall = 4096;  // whole x rows, a few batches of the evaluator
-
-// One worker's share of the statistics; merged at the end.
-struct PartialStats {
-  double min = std::numeric_limits<double>::infinity();
-  double max = -std::numeric_limits<double>::infinity();
-  double sum = 0.0;
-  std::uint64_t count = 0, low = 0, high = 0;
-  std::array<std::uint64_t, kErrorKindCount> errors{};
-  std::array<std::uint64_t, kErrorKindCount> first_index{};  // valid where errors[k] > 0
-};
+constexpr int kTopBlock = 32;         // samples per axis of the blocks handed to the workers
+constexpr int kLeafBlock = 8;         // ... of the blocks the batch evaluator takes
+constexpr int kPointsPerCall = 4096;  // leaves are queued until a call has about this many points
+constexpr std::uint32_t kStepLimitBit = 1u << static_cast<int>(ErrorKind::StepLimit);
 
 std::string point_text(const std::array<double, 4>& p, bool has_time) {
   char buf[128];
@@ -43,106 +41,229 @@ std::string point_text(const std::array<double, 4>& p, bool has_time) {
   return buf;
 }
 
-}  // namespace
+// What every worker reads: the grid's coordinates, which outputs hold what, the encoding.
+struct Setup {
+  const Model& model;
+  const VoxelizeJob& job;
+  VoxelSink& sink;
+  std::vector<double> coords[3];  // model-space coordinate of sample i along each axis
+  int dim = 3, outputs = 1;
+  bool masked = false;  // s[K] only where f >= 0: output 0 is f, output 1 is s[K]
+  SampleEncoding encoding;
+  std::array<int, 3> blocks{};  // top-level blocks per axis
 
-StepLimitError::StepLimitError(const std::string& object, const std::array<double, 4>& p, bool has_time)
-    : std::runtime_error("object '" + object + "': a loop ran past the step limit at " + point_text(p, has_time) +
-                         "; sampling stopped and nothing was written (raise --max-steps if the model needs more)"),
-      point(p) {}
+  Setup(const Model& m, const VoxelizeJob& j, VoxelSink& s)
+      : model(m), job(j), sink(s), encoding(s.sample_type(), j.range) {
+    for (int a = 0; a < 3; ++a) {
+      coords[a].resize(j.grid.res[a]);
+      for (int i = 0; i < j.grid.res[a]; ++i) coords[a][i] = j.grid.coordinate(a, i);
+      blocks[a] = (j.grid.res[a] + kTopBlock - 1) / kTopBlock;
+    }
+    dim = m.info().x_dim;
+    outputs = m.output_count();
+    masked = j.quantity.kind == SampledQuantity::Kind::Attribute && !j.quantity.everywhere;
+  }
+  std::uint64_t file_index(int i, int j, int k) const {
+    return (std::uint64_t(k) * std::uint64_t(job.grid.res[1]) + std::uint64_t(j)) * std::uint64_t(job.grid.res[0]) +
+           std::uint64_t(i);
+  }
+  SampleBlock top_block(int n) const {
+    const int bx = n % blocks[0], by = (n / blocks[0]) % blocks[1], bz = n / (blocks[0] * blocks[1]);
+    SampleBlock b;
+    const int at[3] = {bx, by, bz};
+    for (int a = 0; a < 3; ++a) {
+      b.lo[a] = at[a] * kTopBlock;
+      b.hi[a] = std::min(job.grid.res[a], b.lo[a] + kTopBlock);
+    }
+    return b;
+  }
+};
 
-VoxelizeStats voxelize(const Model& model, const VoxelizeJob& job, npr::Volume& out) {
-  const SampleGrid& g = job.grid;
-  const int nx = g.res[0], ny = g.res[1], nz = g.res[2];
-  const int dim = model.info().x_dim;
-  if (dim != 3 && dim != 4)
-    throw std::invalid_argument("object '" + model.info().name + "' has x[" + std::to_string(dim) +
-                                "]; a volume needs x[3], or x[4] with time as x[4]");
-  if (out.nx() != nx || out.ny() != ny || out.nz() != nz)
-    throw std::invalid_argument("voxelize: the volume's size differs from the grid's");
-  const int outputs = model.output_count();
-  const bool is_attr = job.quantity.kind == SampledQuantity::Kind::Attribute;
-  const bool masked = is_attr && !job.quantity.everywhere;  // s[K] only where f >= 0
-  // Which output row holds the value, which holds f for the mask.
-  const int value_row = masked ? 1 : 0;
-  if (outputs != (masked ? 2 : 1))
-    throw std::invalid_argument("voxelize: the model was not compiled for " + job.quantity.describe());
+// One worker's share of the statistics; merged at the end.
+struct PartialStats {
+  double min = std::numeric_limits<double>::infinity();
+  double max = -std::numeric_limits<double>::infinity();
+  double sum = 0.0;
+  std::uint64_t evaluated = 0, low = 0, high = 0, leaves = 0, intervals = 0, points_with_errors = 0;
+  std::array<std::uint64_t, kErrorKindCount> errors{};
+  std::array<std::uint64_t, kErrorKindCount> first_index{};  // valid where errors[k] > 0
+};
 
-  std::vector<double> xs(nx), ys(ny), zs(nz);
-  for (int i = 0; i < nx; ++i) xs[i] = g.coordinate(0, i);
-  for (int j = 0; j < ny; ++j) ys[j] = g.coordinate(1, j);
-  for (int k = 0; k < nz; ++k) zs[k] = g.coordinate(2, k);
-  const double lo = job.range.lo, inv_width = 1.0 / (job.range.hi - job.range.lo);
+// Halves a block along every axis longer than a leaf, at multiples of kLeafBlock from its start
+// (so that leaves stay aligned with the 8³ leaf nodes of an OpenVDB tree).
+std::vector<SampleBlock> halves(const SampleBlock& b) {
+  std::array<std::array<int, 3>, 3> cuts;  // per axis: lo, middle, hi (middle == hi: no cut)
+  for (int a = 0; a < 3; ++a) {
+    const int size = b.size(a);
+    const int mid = size > kLeafBlock ? b.lo[a] + kLeafBlock * ((size + 2 * kLeafBlock - 1) / (2 * kLeafBlock)) : b.hi[a];
+    cuts[a] = {b.lo[a], mid, b.hi[a]};
+  }
+  std::vector<SampleBlock> out;
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i) {
+        SampleBlock c;
+        const int half[3] = {i, j, k};
+        bool empty = false;
+        for (int a = 0; a < 3; ++a) {
+          c.lo[a] = cuts[a][half[a]];
+          c.hi[a] = cuts[a][half[a] + 1];
+          empty |= c.lo[a] >= c.hi[a];
+        }
+        if (!empty) out.push_back(c);
+      }
+  return out;
+}
 
-  std::atomic<int> next_slice{0}, slices_done{0};
-  std::atomic<bool> stop{false};
+bool is_leaf(const SampleBlock& b) {
+  return b.size(0) <= kLeafBlock && b.size(1) <= kLeafBlock && b.size(2) <= kLeafBlock;
+}
+
+class Worker {
+ public:
+  Worker(const Setup& s, int id)
+      : s_(s), id_(id), points_(s.model.make_evaluator()),
+        intervals_(s.job.dense ? nullptr : s.model.make_interval_evaluator()) {
+    const std::size_t cap = kPointsPerCall + std::size_t(kLeafBlock) * kLeafBlock * kLeafBlock;
+    coords_.resize(std::size_t(s.dim) * cap);
+    values_.resize(std::size_t(s.outputs) * cap);
+    errors_.resize(cap);
+    densities_.resize(cap);
+  }
+
+  // A top-level block, all of its samples.
+  void sample(const SampleBlock& top) {
+    if (s_.job.dense) split_into_leaves(top);
+    else bound(top);
+  }
+
+  // Evaluates the queued leaves and stores their samples.
+  void flush();
+
+  PartialStats stats;
+
+ private:
+  void split_into_leaves(const SampleBlock& b) {
+    if (is_leaf(b)) return queue(b);
+    for (const SampleBlock& c : halves(b)) split_into_leaves(c);
+  }
+  void bound(const SampleBlock& b);
+  void queue(const SampleBlock& b) {
+    pending_.push_back(b);
+    pending_points_ += b.count();
+    if (pending_points_ >= kPointsPerCall) flush();
+  }
+  void account_constant(const SampleBlock& b, Clamp clamp) {
+    if (clamp == Clamp::Below) stats.low += b.count();
+    if (clamp == Clamp::Above) stats.high += b.count();
+  }
+  void gather_coordinates(int n);
+  void store_block(const SampleBlock& b, int first, int n);
+
+  const Setup& s_;
+  const int id_;
+  std::unique_ptr<Evaluator> points_;
+  std::unique_ptr<IntervalEvaluator> intervals_;
+  std::vector<SampleBlock> pending_;
+  std::size_t pending_points_ = 0;
+  std::vector<double> coords_, values_, densities_;
+  std::vector<std::uint32_t> errors_;
+};
+
+void Worker::bound(const SampleBlock& b) {
+  Interval box[4], bounds[2];
+  for (int a = 0; a < 3; ++a) box[a] = {s_.coords[a][b.lo[a]], s_.coords[a][b.hi[a] - 1]};
+  box[3] = Interval::point(s_.job.time);
+  const std::uint32_t may_raise = intervals_->evaluate(box, bounds);
+  ++stats.intervals;
+  if (const std::optional<ConstantBlock> c = constant_block(bounds, may_raise, s_.masked, s_.encoding)) {
+    s_.sink.fill(id_, b, c->density);
+    account_constant(b, c->clamp);
+    return;
+  }
+  if (is_leaf(b)) return queue(b);
+  for (const SampleBlock& c : halves(b)) bound(c);
+}
+
+void Worker::gather_coordinates(int n) {
+  double* x = coords_.data();
+  double* y = x + n;
+  double* z = y + n;
+  int p = 0;
+  for (const SampleBlock& b : pending_)
+    for (int k = b.lo[2]; k < b.hi[2]; ++k)
+      for (int j = b.lo[1]; j < b.hi[1]; ++j)
+        for (int i = b.lo[0]; i < b.hi[0]; ++i, ++p) {
+          x[p] = s_.coords[0][i];
+          y[p] = s_.coords[1][j];
+          z[p] = s_.coords[2][k];
+        }
+  if (s_.dim == 4) std::fill_n(z + n, n, s_.job.time);
+}
+
+void Worker::flush() {
+  const int n = static_cast<int>(pending_points_);
+  if (n == 0) return;
+  gather_coordinates(n);
+  points_->evaluate(coords_.data(), n, values_.data(), errors_.data());
+  for (int p = 0; p < n; ++p)
+    if (errors_[p] & kStepLimitBit)
+      throw StepLimitError(s_.model.info().name, {coords_[p], coords_[n + p], coords_[2 * n + p], s_.job.time},
+                           s_.dim == 4);
+  int first = 0;
+  for (const SampleBlock& b : pending_) {
+    store_block(b, first, n);
+    first += static_cast<int>(b.count());
+  }
+  stats.evaluated += pending_points_;
+  stats.leaves += pending_.size();
+  pending_.clear();
+  pending_points_ = 0;
+}
+
+// The samples of one evaluated leaf (points first .. first + count - 1 of the call of n points):
+// values mapped and clamped as the encoding says, statistics, errors, then to the sink.
+void Worker::store_block(const SampleBlock& b, int first, int n) {
+  const double* f = values_.data();
+  const double* v = values_.data() + (s_.masked ? n : 0);
+  int p = first, q = 0;
+  for (int k = b.lo[2]; k < b.hi[2]; ++k)
+    for (int j = b.lo[1]; j < b.hi[1]; ++j)
+      for (int i = b.lo[0]; i < b.hi[0]; ++i, ++p, ++q) {
+        const double value = (s_.masked && f[p] < 0.0) ? 0.0 : v[p];
+        stats.min = std::min(stats.min, value);
+        stats.max = std::max(stats.max, value);
+        stats.sum += value;
+        const double d = s_.encoding.unit(value);
+        const Clamp c = SampleEncoding::clamp_of(d);
+        stats.low += c == Clamp::Below;
+        stats.high += c == Clamp::Above;
+        densities_[q] = SampleEncoding::clamped(d);
+        if (const std::uint32_t e = errors_[p]) {
+          ++stats.points_with_errors;
+          const std::uint64_t at = s_.file_index(i, j, k);
+          for (int kind = 0; kind < kErrorKindCount; ++kind) {
+            if (!(e & (1u << kind))) continue;
+            if (stats.errors[kind]++ == 0 || at < stats.first_index[kind]) stats.first_index[kind] = at;
+          }
+        }
+      }
+  s_.sink.store(id_, b, densities_.data());
+}
+
+// Runs `work(worker)` on `threads` threads, reporting progress on the calling thread; the first
+// exception of any worker stops the others (they check `stop`) and is rethrown.
+template <class Work>
+void run_workers(int threads, std::atomic<bool>& stop, const std::function<void()>& progress, Work work) {
   std::mutex mutex;
   std::condition_variable finished_cv;
-  int running = 0;
+  int running = threads;
   std::exception_ptr failure;
-  std::vector<PartialStats> parts(std::max(1, job.threads));
-
-  auto work = [&](PartialStats& st) {
-    auto ev = model.make_evaluator();
-    const int rows = std::max(1, std::min(ny, kPointsPerCall / nx));
-    const size_t cap = size_t(rows) * nx;
-    std::vector<double> coords(size_t(dim) * cap), values(size_t(outputs) * cap);
-    std::vector<std::uint32_t> errs(cap);
-    for (int k; !stop.load(std::memory_order_relaxed) && (k = next_slice.fetch_add(1)) < nz;) {
-      for (int j0 = 0; j0 < ny; j0 += rows) {
-        const int j1 = std::min(ny, j0 + rows);
-        const int n = (j1 - j0) * nx;
-        double* cx = coords.data();
-        double* cy = cx + n;
-        double* cz = cy + n;
-        for (int j = j0; j < j1; ++j) {
-          std::copy(xs.begin(), xs.end(), cx + size_t(j - j0) * nx);
-          std::fill_n(cy + size_t(j - j0) * nx, nx, ys[j]);
-        }
-        std::fill_n(cz, n, zs[k]);
-        if (dim == 4) std::fill_n(cz + n, n, job.time);
-        ev->evaluate(coords.data(), n, values.data(), errs.data());
-        constexpr std::uint32_t kStepLimitBit = 1u << static_cast<int>(ErrorKind::StepLimit);
-        for (int p = 0; p < n; ++p)
-          if (errs[p] & kStepLimitBit)
-            throw StepLimitError(model.info().name, {xs[p % nx], ys[j0 + p / nx], zs[k], job.time}, dim == 4);
-
-        const double* v = values.data() + size_t(value_row) * n;
-        const double* f = values.data();
-        const std::size_t base = out.index(0, j0, k);
-        for (int p = 0; p < n; ++p) {
-          double value = (masked && f[p] < 0.0) ? 0.0 : v[p];
-          st.min = std::min(st.min, value);
-          st.max = std::max(st.max, value);
-          st.sum += value;
-          double d = (value - lo) * inv_width;
-          if (d < 0.0) {
-            d = 0.0;
-            ++st.low;
-          } else if (d > 1.0) {
-            d = 1.0;
-            ++st.high;
-          }
-          out.setDensity(base + p, d);
-          if (errs[p]) {
-            for (int e = 0; e < kErrorKindCount; ++e) {
-              if (!(errs[p] & (1u << e))) continue;
-              if (st.errors[e]++ == 0 || base + p < st.first_index[e]) st.first_index[e] = base + p;
-            }
-          }
-        }
-        st.count += n;
-      }
-      slices_done.fetch_add(1, std::memory_order_relaxed);
-    }
-  };
-
-  const auto t0 = std::chrono::steady_clock::now();
   std::vector<std::thread> pool;
-  running = static_cast<int>(parts.size());
-  for (PartialStats& st : parts)
-    pool.emplace_back([&, p = &st] {
+  for (int w = 0; w < threads; ++w)
+    pool.emplace_back([&, w] {
       try {
-        work(*p);
+        work(w);
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
         if (!failure) failure = std::current_exception();
@@ -156,44 +277,122 @@ VoxelizeStats voxelize(const Model& model, const VoxelizeJob& job, npr::Volume& 
     std::unique_lock<std::mutex> lock(mutex);
     while (running > 0) {
       finished_cv.wait_for(lock, std::chrono::milliseconds(100));
-      if (job.progress && running > 0) {
+      if (progress && running > 0) {
         lock.unlock();
-        job.progress(double(slices_done.load()) / nz);
+        progress();
         lock.lock();
       }
     }
   }
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
-  if (job.progress) job.progress(1.0);
+}
 
-  VoxelizeStats s;
-  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  s.min = std::numeric_limits<double>::infinity();
-  s.max = -s.min;
+VoxelizeStats merge(const Setup& s, const std::vector<std::unique_ptr<Worker>>& workers) {
+  VoxelizeStats st;
+  st.voxels = s.job.grid.voxel_count();
+  st.min = std::numeric_limits<double>::infinity();
+  st.max = -st.min;
   double sum = 0.0;
   std::array<std::uint64_t, kErrorKindCount> first{};
-  for (const PartialStats& st : parts) {
-    s.voxels += st.count;
-    s.min = std::min(s.min, st.min);
-    s.max = std::max(s.max, st.max);
-    sum += st.sum;
-    s.clamped_low += st.low;
-    s.clamped_high += st.high;
+  for (const auto& w : workers) {
+    const PartialStats& p = w->stats;
+    st.evaluated += p.evaluated;
+    st.min = std::min(st.min, p.min);
+    st.max = std::max(st.max, p.max);
+    sum += p.sum;
+    st.clamped_low += p.low;
+    st.clamped_high += p.high;
+    st.leaf_blocks += p.leaves;
+    st.interval_evaluations += p.intervals;
+    st.points_with_errors += p.points_with_errors;
     for (int e = 0; e < kErrorKindCount; ++e) {
-      if (!st.errors[e]) continue;
-      if (s.errors[e] == 0 || st.first_index[e] < first[e]) first[e] = st.first_index[e];
-      s.errors[e] += st.errors[e];
+      if (!p.errors[e]) continue;
+      if (st.errors[e] == 0 || p.first_index[e] < first[e]) first[e] = p.first_index[e];
+      st.errors[e] += p.errors[e];
     }
   }
-  s.mean = s.voxels ? sum / double(s.voxels) : 0.0;
+  if (st.evaluated == 0) st.min = st.max = 0.0;
+  st.mean = st.evaluated ? sum / double(st.evaluated) : 0.0;
+  const auto& res = s.job.grid.res;
   for (int e = 0; e < kErrorKindCount; ++e) {
-    if (!s.errors[e]) continue;
+    if (!st.errors[e]) continue;
     const std::uint64_t n = first[e];
-    const int i = int(n % nx), j = int((n / nx) % ny), k = int(n / (std::uint64_t(nx) * ny));
-    s.first_error[e] = {xs[i], ys[j], zs[k], job.time};
+    const int i = int(n % res[0]), j = int((n / res[0]) % res[1]), k = int(n / (std::uint64_t(res[0]) * res[1]));
+    st.first_error[e] = {s.coords[0][i], s.coords[1][j], s.coords[2][k], s.job.time};
   }
-  return s;
+  return st;
+}
+
+// What the operation that raised each kind's first error said there: that point once more.
+void name_first_errors(const Setup& s, VoxelizeStats& st) {
+  auto ev = s.model.make_evaluator();
+  std::vector<double> out(static_cast<size_t>(s.outputs));
+  for (int e = 0; e < kErrorKindCount; ++e) {
+    if (!st.errors[e]) continue;
+    const auto& p = st.first_error[e];
+    const double coords[4] = {p[0], p[1], p[2], p[3]};
+    std::uint32_t err = 0;
+    ev->evaluate(coords, 1, out.data(), &err);
+    if (const char* what = ev->error_message(static_cast<ErrorKind>(e))) st.first_error_message[e] = what;
+  }
+}
+
+}  // namespace
+
+StepLimitError::StepLimitError(const std::string& object, const std::array<double, 4>& p, bool has_time)
+    : std::runtime_error("object '" + object + "': a loop ran past the step limit at " + point_text(p, has_time) +
+                         "; sampling stopped and nothing was written (raise --max-steps if the model needs more)"),
+      point(p) {}
+
+VoxelizeStats voxelize(const Model& model, const VoxelizeJob& job, VoxelSink& out) {
+  const int dim = model.info().x_dim;
+  if (dim != 3 && dim != 4)
+    throw std::invalid_argument("object '" + model.info().name + "' has x[" + std::to_string(dim) +
+                                "]; a volume needs x[3], or x[4] with time as x[4]");
+  const bool masked = job.quantity.kind == SampledQuantity::Kind::Attribute && !job.quantity.everywhere;
+  if (model.output_count() != (masked ? 2 : 1))
+    throw std::invalid_argument("voxelize: the model was not compiled for " + job.quantity.describe());
+
+  const Setup s(model, job, out);
+  const int threads = std::max(1, job.threads);
+  const int total = s.blocks[0] * s.blocks[1] * s.blocks[2];
+  std::vector<std::unique_ptr<Worker>> workers;
+  for (int w = 0; w < threads; ++w) workers.push_back(std::make_unique<Worker>(s, w));
+  out.begin(threads);
+
+  std::atomic<int> next_block{0};
+  std::atomic<std::uint64_t> samples_done{0};
+  std::atomic<bool> stop{false};
+  const double voxels = double(job.grid.voxel_count());
+  std::function<void()> progress;
+  if (job.progress) progress = [&] { job.progress(double(samples_done.load()) / voxels); };
+
+  const auto t0 = std::chrono::steady_clock::now();
+  run_workers(threads, stop, progress, [&](int w) {
+    Worker& worker = *workers[w];
+    for (int n; !stop.load(std::memory_order_relaxed) && (n = next_block.fetch_add(1)) < total;) {
+      const SampleBlock b = s.top_block(n);
+      worker.sample(b);
+      samples_done.fetch_add(b.count(), std::memory_order_relaxed);
+    }
+    if (!stop.load()) worker.flush();
+  });
+  out.finish();
+  if (job.progress) job.progress(1.0);
+
+  VoxelizeStats st = merge(s, workers);
+  st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  name_first_errors(s, st);
+  return st;
+}
+
+VoxelizeStats voxelize(const Model& model, const VoxelizeJob& job, npr::Volume& out) {
+  const auto& res = job.grid.res;
+  if (out.nx() != res[0] || out.ny() != res[1] || out.nz() != res[2])
+    throw std::invalid_argument("voxelize: the volume's size differs from the grid's");
+  DenseVolumeSink sink(out);
+  return voxelize(model, job, sink);
 }
 
 }  // namespace hfvox::volume

@@ -1,9 +1,15 @@
-// Samples a compiled model on a grid into a volume, over several threads.
+// Samples a compiled model on a grid into a volume, over several threads, evaluating only where
+// the written samples are not known in advance.
 //
-// The z slices are handed out one at a time to the worker threads (the model's cost varies
-// through the volume, so a static split would leave a thread idle); each worker evaluates
-// rows of a slice in batches through its own Evaluator and stores the mapped densities
-// straight into the volume, so nothing is copied afterwards.
+// The grid is cut into blocks of 32³ samples, handed out one at a time to the worker threads.
+// Adaptive (the default): the interval evaluator bounds the model over a block's samples; when
+// the bounds prove that every sample stores the same value after mapping, clamping and rounding
+// (volume/sample_encoding.h: density <= 0 written as 0, f < 0 outside the object, a value >= 1
+// clamped to 1, ...) and that no sample raises a run-time error, the block is filled without
+// evaluating a point; otherwise it is halved along each axis (16³, then 8³) and the 8³ leaves go
+// through the batch evaluator, several leaves per call. The stored samples are bit for bit those
+// of evaluating every sample (`dense`, the exhaustive path, which sends every block straight to
+// the batch evaluator), and so are the counts of clamped samples and of errors.
 #pragma once
 
 #include <array>
@@ -17,6 +23,7 @@
 #include "npr/volume.h"
 #include "volume/sample_grid.h"
 #include "volume/sampled_quantity.h"
+#include "volume/voxel_sink.h"
 
 namespace hfvox::volume {
 
@@ -26,6 +33,7 @@ struct VoxelizeJob {
   ValueRange range;
   double time = 0.0;  // x[4] of a 4-D object
   int threads = 1;
+  bool dense = false;  // evaluate every sample (no interval culling)
   // Called on the calling thread about ten times a second with the fraction done (0..1).
   std::function<void(double)> progress;
 };
@@ -34,14 +42,22 @@ struct VoxelizeJob {
 struct VoxelizeStats {
   std::uint64_t voxels = 0;
   double seconds = 0.0;
-  double min = 0.0, max = 0.0, mean = 0.0;  // of the sampled values (0 outside f >= 0)
-  std::uint64_t clamped_low = 0;   // values below range.lo (stored as 0)
-  std::uint64_t clamped_high = 0;  // values above range.hi (stored as 1)
+  // Of the evaluated samples (every sample with `dense`): the sampled values, 0 outside f >= 0.
+  std::uint64_t evaluated = 0;
+  double min = 0.0, max = 0.0, mean = 0.0;
+  std::uint64_t clamped_low = 0;   // values below range.lo (stored as 0), culled ones included
+  std::uint64_t clamped_high = 0;  // values above range.hi (stored as 1), culled ones included
+  std::uint64_t leaf_blocks = 0;           // blocks that went through the batch evaluator
+  std::uint64_t interval_evaluations = 0;  // blocks bounded by the interval evaluator
   std::array<std::uint64_t, kErrorKindCount> errors{};  // points per run-time error kind
-  // Model-space point (x, y, z, time) of the first voxel, in file order, with each kind.
+  std::uint64_t points_with_errors = 0;                 // points with any error
+  // Model-space point (x, y, z, time) of the first voxel, in file order, with each kind, and
+  // what the operation that raised it there said ("": only the kind's name).
   std::array<std::array<double, 4>, kErrorKindCount> first_error{};
+  std::array<std::string, kErrorKindCount> first_error_message{};
 
   bool any_error() const;
+  std::uint64_t culled() const { return voxels - evaluated; }
 };
 
 // A point whose loop ran past the model's step limit (CompileOptions::max_steps). Sampling stops
@@ -53,10 +69,11 @@ class StepLimitError : public std::runtime_error {
   std::array<double, 4> point;  // model-space (x, y, z, time)
 };
 
-// Fills `out` (which must have the grid's resolution; any sample type) and returns the
-// statistics. Throws std::invalid_argument when the model's x dimension is not 3 or 4 or the
-// volume's size differs from the grid, and StepLimitError at the first point (in whichever
-// thread meets one first) whose loop ran past the step limit.
+// Sends every sample of the grid to `out` and returns the statistics. Throws
+// std::invalid_argument when the model's x dimension is not 3 or 4, and StepLimitError at the
+// first point (in whichever thread meets one first) whose loop ran past the step limit.
+VoxelizeStats voxelize(const Model& model, const VoxelizeJob& job, VoxelSink& out);
+// The same into a volume of the grid's size (any sample type); std::invalid_argument otherwise.
 VoxelizeStats voxelize(const Model& model, const VoxelizeJob& job, npr::Volume& out);
 
 }  // namespace hfvox::volume

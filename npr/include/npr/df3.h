@@ -17,6 +17,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -78,6 +79,12 @@ std::string tryReadDf3File(const std::string& path, Volume& out,
 // format cannot hold the volume (stock Float32, extended UInt32) or a Float sample is NaN or
 // infinite (a reader would refuse the file). `name` is used in messages only.
 std::vector<std::uint8_t> encodeDf3(const Volume& volume, const std::string& name = "volume");
+
+// The same bytes in order, handed to `emit` in pieces of at most a few MiB (straight from the
+// volume's memory where its samples already are the file's encoding), so that a writer needs no
+// second copy of the volume. Throws Df3Error as encodeDf3 does, before emitting anything.
+using Df3Chunk = std::function<void(const std::uint8_t* bytes, std::size_t size)>;
+void encodeDf3Chunks(const Volume& volume, const std::string& name, const Df3Chunk& emit);
 
 // Writes encodeDf3(volume) to `path` through a temporary file in the same folder, renamed onto
 // `path` only when complete: a failure leaves no partial file and any previous `path` intact.

@@ -1,0 +1,48 @@
+// Where voxelize puts the samples it computes: a dense npr::Volume (the DF3 formats) or a sparse
+// OpenVDB tree (volume/vdb_file.h). Blocks are boxes of sample indices; voxelize hands each
+// sample to the sink exactly once, either as part of a block of one constant density (filled
+// without evaluation) or with its own density. Workers call the sink concurrently, on disjoint
+// blocks, each with its worker number.
+#pragma once
+
+#include <array>
+#include <cstddef>
+
+#include "npr/volume.h"
+
+namespace hfvox::volume {
+
+// Samples [lo[a], hi[a]) along each axis a.
+struct SampleBlock {
+  std::array<int, 3> lo{0, 0, 0}, hi{0, 0, 0};
+  int size(int axis) const { return hi[axis] - lo[axis]; }
+  std::size_t count() const { return std::size_t(size(0)) * std::size_t(size(1)) * std::size_t(size(2)); }
+};
+
+class VoxelSink {
+ public:
+  virtual ~VoxelSink() = default;
+  virtual npr::SampleType sample_type() const = 0;
+  virtual void begin(int workers) = 0;
+  // Every sample of the block holds density d (already clamped to [0, 1]).
+  virtual void fill(int worker, const SampleBlock& block, double d) = 0;
+  // densities[(k * ny + j) * nx + i] for the block's sample (lo + (i, j, k)), nx = size(0) ...
+  virtual void store(int worker, const SampleBlock& block, const double* densities) = 0;
+  virtual void finish() = 0;
+};
+
+// The samples into a volume of the grid's size (any sample type).
+class DenseVolumeSink final : public VoxelSink {
+ public:
+  explicit DenseVolumeSink(npr::Volume& volume) : volume_(volume) {}
+  npr::SampleType sample_type() const override { return volume_.type(); }
+  void begin(int) override {}
+  void fill(int worker, const SampleBlock& block, double d) override;
+  void store(int worker, const SampleBlock& block, const double* densities) override;
+  void finish() override {}
+
+ private:
+  npr::Volume& volume_;
+};
+
+}  // namespace hfvox::volume
