@@ -24,7 +24,8 @@ packages=(
   # animation, fuzzing, plots
   ffmpeg parallel clang libclang-rt-14-dev python3 gnuplot-nox
   # an independent OpenVDB reader/writer for the tests (import pyopenvdb with /usr/bin/python3)
-  python3-openvdb
+  # and OpenVDB's own tools (vdb_print)
+  python3-openvdb libopenvdb-tools
 )
 
 missing=()

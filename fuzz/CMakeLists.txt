@@ -40,6 +40,9 @@ target_link_libraries(fuzz_compile PRIVATE hfvox_core)
 hfnpr_fuzz_target(fuzz_evaluate)
 target_link_libraries(fuzz_evaluate PRIVATE hfnpr_fuzz_program)
 
+hfnpr_fuzz_target(fuzz_interval)
+target_link_libraries(fuzz_interval PRIVATE hfnpr_fuzz_program)
+
 hfnpr_fuzz_target(fuzz_df3)
 target_link_libraries(fuzz_df3 PRIVATE npr)
 

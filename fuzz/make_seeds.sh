@@ -2,6 +2,7 @@
 # make_seeds.sh SOURCE_DIR SEEDS_DIR HFVOX: the seed corpora of the fuzz targets.
 #   compile/   every .hf file of models/, tests/ and bench/
 #   evaluate/  a few byte strings (the target derives programs from any bytes)
+#   interval/  the same byte strings
 #   df3/       small volumes in every DF3 format hfvox writes (stock 8/16/32-bit, extended
 #              binary float and text), made by hfvox voxelize at 4^3 and 6x5x3
 #   povray_density_file/  the extended ones of df3/ (the only files the glue reads)
@@ -11,7 +12,7 @@
 set -euo pipefail
 src=$1 seeds=$2 hfvox=$3
 rm -rf "$seeds"
-mkdir -p "$seeds"/{compile,evaluate,df3,povray_density_file,slice_stack}
+mkdir -p "$seeds"/{compile,evaluate,interval,df3,povray_density_file,slice_stack}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
@@ -23,6 +24,7 @@ printf 'my_model(x[3], a[1]) {\n  i = 0;\n  while i < 5 loop i = i + 1; endloop;
 
 for i in 0 1 2 3 4 5 6 7; do head -c $((16 + i * 24)) /dev/urandom > "$seeds/evaluate/random$i"; done
 printf '\x00\x00\x00\x00' > "$seeds/evaluate/zeros"
+cp "$seeds"/evaluate/* "$seeds/interval/"  # the interval target reads its bytes the same way
 
 ball="$src/tests/cli/ball.hf"
 box=-3,-3,-3,3,3,3

@@ -1,7 +1,7 @@
 #!/bin/bash
 # fuzz/run.sh TARGET SECONDS [LIBFUZZER OPTIONS...]: runs one fuzz target for SECONDS.
 #
-# TARGET is fuzz_compile, fuzz_evaluate, fuzz_df3, fuzz_povray_density_file or fuzz_slice_stack.
+# TARGET is fuzz_compile, fuzz_evaluate, fuzz_interval, fuzz_df3, fuzz_povray_density_file or fuzz_slice_stack.
 # It first replays the kept crash inputs (fuzz/regressions/TARGET/: each must now pass), then
 # fuzzes from the seed corpus plus the corpus grown by earlier runs (FUZZ_WORK/TARGET).
 # Crash inputs go to FUZZ_WORK/TARGET-crashes/; copy them to fuzz/regressions/TARGET/ once fixed.

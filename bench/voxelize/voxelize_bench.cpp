@@ -98,6 +98,7 @@ void BM_Voxelize(benchmark::State& state) {
   job.grid = g;
   job.quantity = kQuantity;
   job.threads = threads;
+  job.dense = true;  // every sample: the overhead of voxelize over evaluation (adaptive: end_to_end.sh)
   steam();
   for (auto _ : state) {
     volume::VoxelizeStats st = volume::voxelize(steam(), job, vol);
@@ -114,6 +115,7 @@ void BM_VoxelizeAndWrite(benchmark::State& state) {
   job.grid = g;
   job.quantity = kQuantity;
   job.threads = threads;
+  job.dense = true;  // every sample: the overhead of voxelize over evaluation (adaptive: end_to_end.sh)
   steam();
   for (auto _ : state) {
     npr::Volume vol(g.res[0], g.res[1], g.res[2], volume::df3_format(volume::VolumeFormat::Df3_8));

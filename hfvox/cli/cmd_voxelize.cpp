@@ -142,6 +142,8 @@ int run_voxelize(const std::vector<std::string>& args) {
     job.progress = [&](double x) { bar.update(x); };
     volume::VoxelizeStats st;
     if (format == volume::VolumeFormat::Vdb) {
+      const double share = volume::undecided_share(model, job, npr::SampleType::Float32);
+      check_memory(volume::memory_estimate(format, grid.voxel_count(), share), sopt.max_memory, what_volume);
       volume::VdbGridSink sink(grid, limit.bytes,
                                what_volume + ": its grid needs more than " + limit.describe() + "; nothing written");
       st = voxelize_model(sm, model, job, sink);

@@ -322,10 +322,10 @@ std::string summary_line(const std::string& out, const volume::SampleGrid& g, co
   } else {
     std::snprintf(buf, sizeof buf,
                   "culled %.1f%% of the samples, %llu leaf blocks evaluated (%llu interval bounds); values of the "
-                  "%llu evaluated samples min %.6g max %.6g mean %.6g; ",
+                  "%llu samples known exactly min %.6g max %.6g mean %.6g; ",
                   st.voxels ? 100.0 * double(st.culled()) / double(st.voxels) : 0.0,
                   static_cast<unsigned long long>(st.leaf_blocks), static_cast<unsigned long long>(st.interval_evaluations),
-                  static_cast<unsigned long long>(st.evaluated), st.min, st.max, st.mean);
+                  static_cast<unsigned long long>(st.known), st.min, st.max, st.mean);
   }
   line += buf;
   std::snprintf(buf, sizeof buf, "clamped %llu below %g, %llu above %g; run-time errors: ",

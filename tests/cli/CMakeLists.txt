@@ -40,6 +40,15 @@ hfvox_cli_test(EvalNamesAPointWithTooFewCoordinates
 hfvox_cli_test(EvalTakesParametersAndSeed
   "-DCMD=$<TARGET_FILE:hfvox>|eval|${CLI_DIR}/ball.hf|--param|1|--seed|7|--max-steps|10" -DSTDIN=${CLI_DIR}/ball_points.txt -DRC=0
   -DOUT_FILE=${CLI_DIR}/ball_expected.txt)
+hfvox_cli_test(EvalBoxPrintsAnIntervalPerOutputAndTheErrorsTheBoxMayRaise
+  "-DCMD=$<TARGET_FILE:hfvox>|eval|--box|${CLI_DIR}/ball.hf" -DSTDIN=${CLI_DIR}/ball_boxes.txt -DRC=0
+  -DOUT_FILE=${CLI_DIR}/ball_box_expected.txt)
+hfvox_cli_test(EvalBoxNamesTheLineOfABoxWithoutInside
+  "-DCMD=$<TARGET_FILE:hfvox>|eval|--box|${CLI_DIR}/ball.hf" -DSTDIN=${CLI_DIR}/ball_bad_boxes.txt -DRC=1
+  "-DERR=<stdin>:2: error: x[[]1[]] of the box runs from 1 to 0")
+hfvox_cli_test(EvalBoxNamesABoxWithTooFewNumbers
+  "-DCMD=$<TARGET_FILE:hfvox>|eval|--box|${CLI_DIR}/ball.hf" -DSTDIN=${CLI_DIR}/ball_points.txt -DRC=1
+  "-DERR=<stdin>:2: error: expected 6 numbers [(]a lower, then an upper corner of x[[]3[]]")
 hfvox_cli_test(EvalRefusesAMissingModelFile
   "-DCMD=$<TARGET_FILE:hfvox>|eval|${CLI_DIR}/no_such.hf" -DRC=1 "-DERR=no_such.hf: cannot open")
 hfvox_cli_test(CheckListsTheObjectsWithTheirDimensions

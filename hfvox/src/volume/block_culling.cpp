@@ -18,7 +18,7 @@ std::optional<ConstantBlock> constant_block(const Interval* bounds, std::uint32_
   if (SampleEncoding::clamp_of(hi) != clamp) return std::nullopt;
   const double d = SampleEncoding::clamped(lo);
   if (enc.stored(d) != enc.stored(SampleEncoding::clamped(hi))) return std::nullopt;
-  return ConstantBlock{d, clamp};
+  return ConstantBlock{d, clamp, value};
 }
 
 }  // namespace hfvox::volume

@@ -15,6 +15,7 @@ namespace hfvox::volume {
 struct ConstantBlock {
   double density;  // clamped to [0, 1]: what every sample stores
   Clamp clamp;     // how every sample was clamped
+  Interval value;  // the model's values there (a point: every sample's value is known)
 };
 
 // bounds: the model's outputs over the block (f then s[K] when `masked`: s[K] counts where

@@ -61,13 +61,15 @@ SampleCentring centring(VolumeFormat f) {
 
 int max_resolution(VolumeFormat) { return npr::kMaxDf3AxisSize; }
 
-std::uint64_t memory_estimate(VolumeFormat f, std::uint64_t voxels) {
+std::uint64_t memory_estimate(VolumeFormat f, std::uint64_t voxels, double occupied_share) {
   const npr::Df3Format d = df3_format(f);
   const std::uint64_t samples = voxels * std::uint64_t(npr::sampleBytes(d.type));
+  constexpr std::uint64_t kChunk = std::uint64_t(4) << 20;  // the writer's buffer
   switch (f) {
-    case VolumeFormat::Df3Text: return samples + voxels * 16;  // up to ~16 characters a number
-    case VolumeFormat::Vdb: return samples + voxels * 5;       // dense leaves plus tree overhead
-    default: return 2 * samples;                               // samples + encoded copy
+    case VolumeFormat::Df3Text: return samples + kChunk;
+    // A float leaf node holds 8³ samples in about 2.1 KB (values, masks, origin): 4.2 bytes each.
+    case VolumeFormat::Vdb: return std::uint64_t(occupied_share * double(voxels) * 4.2);
+    default: return samples;
   }
 }
 

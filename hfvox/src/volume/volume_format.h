@@ -31,9 +31,10 @@ SampleCentring centring(VolumeFormat f);
 // The largest resolution per axis the format can describe.
 int max_resolution(VolumeFormat f);
 
-// Bytes a voxelize run holds at its peak for one volume of `voxels` samples: the samples, plus
-// the encoded file (DF3) or the grid (VDB) built from them before writing.
-std::uint64_t memory_estimate(VolumeFormat f, std::uint64_t voxels);
+// Bytes a voxelize run holds at its peak for one volume of `voxels` samples: the samples (DF3,
+// written out in chunks), or for VDB the leaf nodes of the sparse grid, for the share of the
+// samples that may need one (voxelizer.h's undecided_share; 1 when unknown).
+std::uint64_t memory_estimate(VolumeFormat f, std::uint64_t voxels, double occupied_share = 1.0);
 
 // Physical memory of the machine (0 when it cannot be found out).
 std::uint64_t physical_memory_bytes();

@@ -84,7 +84,7 @@ struct PartialStats {
   double min = std::numeric_limits<double>::infinity();
   double max = -std::numeric_limits<double>::infinity();
   double sum = 0.0;
-  std::uint64_t evaluated = 0, low = 0, high = 0, leaves = 0, intervals = 0, points_with_errors = 0;
+  std::uint64_t evaluated = 0, known = 0, low = 0, high = 0, leaves = 0, intervals = 0, points_with_errors = 0;
   std::array<std::uint64_t, kErrorKindCount> errors{};
   std::array<std::uint64_t, kErrorKindCount> first_index{};  // valid where errors[k] > 0
 };
@@ -153,9 +153,15 @@ class Worker {
     pending_points_ += b.count();
     if (pending_points_ >= kPointsPerCall) flush();
   }
-  void account_constant(const SampleBlock& b, Clamp clamp) {
-    if (clamp == Clamp::Below) stats.low += b.count();
-    if (clamp == Clamp::Above) stats.high += b.count();
+  void account_constant(const SampleBlock& b, const ConstantBlock& c) {
+    if (c.clamp == Clamp::Below) stats.low += b.count();
+    if (c.clamp == Clamp::Above) stats.high += b.count();
+    if (c.value.is_point()) {  // every sample's value is known
+      stats.min = std::min(stats.min, c.value.lo);
+      stats.max = std::max(stats.max, c.value.lo);
+      stats.sum += c.value.lo * double(b.count());
+      stats.known += b.count();
+    }
   }
   void gather_coordinates(int n);
   void store_block(const SampleBlock& b, int first, int n);
@@ -178,7 +184,7 @@ void Worker::bound(const SampleBlock& b) {
   ++stats.intervals;
   if (const std::optional<ConstantBlock> c = constant_block(bounds, may_raise, s_.masked, s_.encoding)) {
     s_.sink.fill(id_, b, c->density);
-    account_constant(b, c->clamp);
+    account_constant(b, *c);
     return;
   }
   if (is_leaf(b)) return queue(b);
@@ -216,6 +222,7 @@ void Worker::flush() {
     first += static_cast<int>(b.count());
   }
   stats.evaluated += pending_points_;
+  stats.known += pending_points_;
   stats.leaves += pending_.size();
   pending_.clear();
   pending_points_ = 0;
@@ -298,6 +305,7 @@ VoxelizeStats merge(const Setup& s, const std::vector<std::unique_ptr<Worker>>& 
   for (const auto& w : workers) {
     const PartialStats& p = w->stats;
     st.evaluated += p.evaluated;
+    st.known += p.known;
     st.min = std::min(st.min, p.min);
     st.max = std::max(st.max, p.max);
     sum += p.sum;
@@ -312,8 +320,8 @@ VoxelizeStats merge(const Setup& s, const std::vector<std::unique_ptr<Worker>>& 
       st.errors[e] += p.errors[e];
     }
   }
-  if (st.evaluated == 0) st.min = st.max = 0.0;
-  st.mean = st.evaluated ? sum / double(st.evaluated) : 0.0;
+  if (st.known == 0) st.min = st.max = 0.0;
+  st.mean = st.known ? sum / double(st.known) : 0.0;
   const auto& res = s.job.grid.res;
   for (int e = 0; e < kErrorKindCount; ++e) {
     if (!st.errors[e]) continue;
@@ -344,6 +352,33 @@ StepLimitError::StepLimitError(const std::string& object, const std::array<doubl
     : std::runtime_error("object '" + object + "': a loop ran past the step limit at " + point_text(p, has_time) +
                          "; sampling stopped and nothing was written (raise --max-steps if the model needs more)"),
       point(p) {}
+
+double undecided_share(const Model& model, const VoxelizeJob& job, npr::SampleType type, int cells) {
+  const bool masked = job.quantity.kind == SampledQuantity::Kind::Attribute && !job.quantity.everywhere;
+  const SampleEncoding encoding(type, job.range);
+  auto iv = model.make_interval_evaluator();
+  const auto& res = job.grid.res;
+  // Cells of a whole number of 8³ leaf regions, aligned with them: a leaf node lies in one cell.
+  int step[3];
+  for (int a = 0; a < 3; ++a) step[a] = kLeafBlock * std::max(1, (res[a] + cells * kLeafBlock - 1) / (cells * kLeafBlock));
+  std::uint64_t undecided = 0;
+  Interval box[4], bounds[2];
+  box[3] = Interval::point(job.time);
+  for (int k = 0; k < res[2]; k += step[2])
+    for (int j = 0; j < res[1]; j += step[1])
+      for (int i = 0; i < res[0]; i += step[0]) {
+        SampleBlock b;
+        const int at[3] = {i, j, k};
+        for (int a = 0; a < 3; ++a) {
+          b.lo[a] = at[a];
+          b.hi[a] = std::min(res[a], at[a] + step[a]);
+          box[a] = {job.grid.coordinate(a, b.lo[a]), job.grid.coordinate(a, b.hi[a] - 1)};
+        }
+        const std::uint32_t may_raise = iv->evaluate(box, bounds);
+        if (!constant_block(bounds, may_raise, masked, encoding)) undecided += b.count();
+      }
+  return double(undecided) / double(job.grid.voxel_count());
+}
 
 VoxelizeStats voxelize(const Model& model, const VoxelizeJob& job, VoxelSink& out) {
   const int dim = model.info().x_dim;

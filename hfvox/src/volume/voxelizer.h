@@ -42,8 +42,10 @@ struct VoxelizeJob {
 struct VoxelizeStats {
   std::uint64_t voxels = 0;
   double seconds = 0.0;
-  // Of the evaluated samples (every sample with `dense`): the sampled values, 0 outside f >= 0.
-  std::uint64_t evaluated = 0;
+  std::uint64_t evaluated = 0;  // samples the batch evaluator computed (every one with `dense`)
+  // Of the samples whose value is known exactly (the evaluated ones, and those of culled blocks
+  // whose bounds are a single value): the sampled values, 0 outside f >= 0.
+  std::uint64_t known = 0;
   double min = 0.0, max = 0.0, mean = 0.0;
   std::uint64_t clamped_low = 0;   // values below range.lo (stored as 0), culled ones included
   std::uint64_t clamped_high = 0;  // values above range.hi (stored as 1), culled ones included
@@ -68,6 +70,13 @@ class StepLimitError : public std::runtime_error {
   StepLimitError(const std::string& object, const std::array<double, 4>& point, bool has_time);
   std::array<double, 4> point;  // model-space (x, y, z, time)
 };
+
+// The share of the grid's samples that lie in cells the interval evaluator cannot prove to be
+// of one stored value (stored as `type`): the grid cut into at most cells³ cells, each a whole
+// number of aligned 8³ regions, bounded once each. A sparse VDB grid keeps leaf nodes only for
+// 8³ regions that are not of one value (or cut by the grid's faces), so it needs memory for
+// about that share of the samples: how much of it can be refused before any work.
+double undecided_share(const Model& model, const VoxelizeJob& job, npr::SampleType type, int cells = 32);
 
 // Sends every sample of the grid to `out` and returns the statistics. Throws
 // std::invalid_argument when the model's x dimension is not 3 or 4, and StepLimitError at the

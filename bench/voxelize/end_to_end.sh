@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Adaptive voxelize against --dense, end to end as a user runs it: the wall time of
+# `hfvox voxelize` (median of REPEAT runs) minus the start-up time of the same command at --res 1
+# (loading, compiling, writing a 1-sample file), one thread and two, for every model in models/;
+# then steam at 1000³ into a sparse VDB, its wall time and peak memory (GNU time's maximum
+# resident set size). Ratios come from one run on one machine.
+#
+#   bench/voxelize/end_to_end.sh HFVOX [RES] [REPEAT] [BIG_RES]   (defaults 200, 3, 1000)
+# Prints a markdown table; writes nothing but its scratch folder (removed at exit).
+set -euo pipefail
+hfvox=${1:?usage: end_to_end.sh HFVOX [RES] [REPEAT] [BIG_RES]}
+res=${2:-200}
+repeat=${3:-3}
+big=${4:-1000}
+here=$(cd "$(dirname "$0")/../.." && pwd)
+work=$(mktemp -d /tmp/hfvox-bench.XXXXXX)
+trap 'rm -rf "$work"' EXIT
+
+# median wall seconds of `hfvox voxelize MODEL ARGS...` over $repeat runs
+wall() {
+  local model=$1; shift
+  local times=()
+  for _ in $(seq "$repeat"); do
+    /usr/bin/time -f "%e" -o "$work/t" "$hfvox" voxelize "$model" -o "$work/v.df3" --bbox -8,-8,-8,8,8,8 \
+      --format df3-float --range 0,0.25 --quiet "$@" >/dev/null
+    times+=("$(cat "$work/t")")
+  done
+  printf '%s\n' "${times[@]}" | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'
+}
+
+echo "| model | culled | interval bounds | point evaluations | adaptive, 1 thread | --dense, 1 thread | dense / adaptive | adaptive, 2 threads | 1 thread / 2 threads |"
+echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+for model in "$here"/models/*.hf; do
+  name=$(basename "$model" .hf)
+  extra=()
+  grep -q 'x\[4\]' "$model" && extra=(--time 0.5)
+  start=$(wall "$model" --res 1 --threads 1 "${extra[@]}")
+  a1=$(wall "$model" --res "$res" --threads 1 "${extra[@]}")
+  d1=$(wall "$model" --res "$res" --threads 1 --dense "${extra[@]}")
+  a2=$(wall "$model" --res "$res" --threads 2 "${extra[@]}")
+  summary=$("$hfvox" voxelize "$model" -o "$work/v.df3" --res "$res" --bbox -8,-8,-8,8,8,8 --format df3-float \
+    --range 0,0.25 --threads 1 "${extra[@]}")
+  culled=$(sed -n 's/.*culled \([0-9.]*%\).*/\1/p' <<<"$summary")
+  bounds=$(sed -n 's/.*(\([0-9]*\) interval bounds).*/\1/p' <<<"$summary")
+  evaluated=$(awk -v r="$res" -v c="${culled%\%}" 'BEGIN {printf "%.0f", r * r * r * (100 - c) / 100}')
+  awk -v n="$name" -v c="$culled" -v b="$bounds" -v e="$evaluated" -v s="$start" -v a1="$a1" -v d1="$d1" -v a2="$a2" 'BEGIN {
+    A1 = a1 - s; D1 = d1 - s; A2 = a2 - s; if (A1 < 0.001) A1 = 0.001; if (A2 < 0.001) A2 = 0.001
+    printf "| %s | %s | %s | %s | %.3f s | %.3f s | %.1f× | %.3f s | %.2f× |\n", n, c, b, e, A1, D1, D1 / A1, A2, A1 / A2 }'
+done
+echo
+echo "(start-up, the same command at --res 1, subtracted from every time; res ${res}³, df3-float, median of ${repeat})"
+echo
+/usr/bin/time -f "%e %M" -o "$work/big" "$hfvox" voxelize "$here/models/steam.hf" -o "$work/big.vdb" --res "$big" \
+  --bbox -8,-8,-8,8,8,8 --format vdb --range 0,0.25 --threads 2 > "$work/big.txt"
+read -r secs kib < "$work/big"
+echo "steam at ${big}³ to VDB, 2 threads: $secs s wall, peak memory $(awk -v k="$kib" 'BEGIN {printf "%.0f", k / 1024}') MiB; file $(du -m "$work/big.vdb" | cut -f1) MiB"
+sed 's/^[^:]*: /  /' "$work/big.txt"
