@@ -22,7 +22,8 @@ bool holds_phase(double lo, double hi, double phase) {
 // sin(x + shift) over a, where shift is 0 (sine) or pi/2 (cosine: its crests sit at 2 pi k, its
 // troughs at pi + 2 pi k).
 Interval periodic(const Interval& a, double crest, double trough, double (*f)(double)) {
-  if (!a.finite() || a.width() >= kTwoPi || a.magnitude() > kLargestReducible) return {-kUnitUp, kUnitUp};
+  if (!a.finite()) return Interval::whole();  // sin and cos of +-inf are NaN
+  if (a.width() >= kTwoPi || a.magnitude() > kLargestReducible) return {-kUnitUp, kUnitUp};
   Interval r = widen_ulps(ordered(f(a.lo), f(a.hi)), kLibmUlps);
   if (holds_phase(a.lo, a.hi, crest)) r.hi = kUnitUp;
   if (holds_phase(a.lo, a.hi, trough)) r.lo = -kUnitUp;
@@ -43,7 +44,7 @@ Interval cos(const Interval& a) {
 
 Interval atan2(const Interval& y, const Interval& x) {
   const Interval all{-kPiUp, kPiUp};
-  if (std::isnan(y.lo) || std::isnan(x.lo) || y.is_whole() || x.is_whole()) return all;
+  if (std::isnan(y.lo) || std::isnan(x.lo) || y.is_whole() || x.is_whole()) return Interval::whole();
   // The origin, or the branch cut along the negative x axis (where atan2 jumps from pi to -pi;
   // y = +-0 lies on it too), inside the box.
   if (x.lo <= 0.0 && y.lo <= 0.0 && y.hi >= 0.0) return all;

@@ -12,7 +12,8 @@
 // Infinite bounds are allowed: [1, +inf] holds every value >= 1, +inf included. An operation
 // whose endpoint arithmetic gives NaN (inf - inf, 0 * inf) answers whole(): the whole extended
 // real line, which is also how "this value may be NaN" is written. Every operation on whole()
-// answers whole() unless its result is bounded whatever its input (a comparison, sin, ...).
+// answers whole() unless its result is bounded whatever its input, NaN included (a comparison);
+// sin and cos of an interval with an infinite bound answer whole() too (sin(inf) is NaN).
 #pragma once
 
 #include <algorithm>
@@ -90,6 +91,7 @@ inline Interval operator*(const Interval& a, const Interval& b) {
 
 // x * x over a (tighter than a * a: one variable, not two).
 inline Interval sqr(const Interval& a) {
+  if (a.is_whole()) return a;  // NaN squared is NaN
   if (a.lo >= 0) return {a.lo * a.lo, a.hi * a.hi};
   if (a.hi <= 0) return {a.hi * a.hi, a.lo * a.lo};
   return {0.0, std::max(a.lo * a.lo, a.hi * a.hi)};
@@ -105,16 +107,24 @@ inline Interval divide(const Interval& a, const Interval& b) {
 }
 
 inline Interval abs(const Interval& a) {
+  if (a.is_whole()) return a;
   if (a.lo >= 0) return a;
   if (a.hi <= 0) return -a;
   return {0.0, std::max(-a.lo, a.hi)};
 }
-inline Interval min(const Interval& a, const Interval& b) { return {std::min(a.lo, b.lo), std::min(a.hi, b.hi)}; }
-inline Interval max(const Interval& a, const Interval& b) { return {std::max(a.lo, b.lo), std::max(a.hi, b.hi)}; }
+inline Interval min(const Interval& a, const Interval& b) {
+  if (a.is_whole() || b.is_whole()) return Interval::whole();
+  return {std::min(a.lo, b.lo), std::min(a.hi, b.hi)};
+}
+inline Interval max(const Interval& a, const Interval& b) {
+  if (a.is_whole() || b.is_whole()) return Interval::whole();
+  return {std::max(a.lo, b.lo), std::max(a.hi, b.hi)};
+}
 
 // sqrt of the non-negative part (correctly rounded: exact bounds). The caller decides what a
 // negative input means.
 inline Interval sqrt_nonneg(const Interval& a) {
+  if (a.is_whole()) return a;
   return {std::sqrt(std::max(a.lo, 0.0)), std::sqrt(std::max(a.hi, 0.0))};
 }
 
@@ -122,6 +132,7 @@ inline Interval sqrt_nonneg(const Interval& a) {
 // ends with libm and widened by kLibmUlps. Each of f(lo), f(hi) may be +-inf.
 template <class F>
 inline Interval monotone(const Interval& a, F f, bool increasing) {
+  if (a.is_whole()) return a;
   const double x = f(a.lo), y = f(a.hi);
   const Interval r = increasing ? ordered(x, y) : ordered(y, x);
   return widen_ulps(r, kLibmUlps);
@@ -138,16 +149,16 @@ inline Interval log_pos(const Interval& a) {
                   true);
 }
 inline Interval atan(const Interval& a) {
-  if (a.is_whole()) return {-kPiUp / 2, kPiUp / 2};
   return monotone(a, [](double v) { return std::atan(v); }, true);
 }
 
 // sin and cos over an interval: the values at the ends, and +-1 where the interval holds a
-// crest or a trough (checked with a margin, so a crest just outside counts as inside).
+// crest or a trough (checked with a margin, so a crest just outside counts as inside); whole()
+// where a bound is infinite.
 Interval sin(const Interval& a);
 Interval cos(const Interval& a);
 // atan2(y, x) over a box of (y, x): the angles of its corners, or [-pi, pi] when the box holds
-// the origin or crosses the branch cut (x < 0, y changing sign).
+// the origin or crosses the branch cut (x < 0, y changing sign); whole() for a whole() argument.
 Interval atan2(const Interval& y, const Interval& x);
 
 }  // namespace hfvox::interval
