@@ -21,8 +21,13 @@ double cauchy_segment(const double* a, const double* u, double l, double s, cons
   const double dx = x[0] - a[0], dy = x[1] - a[1], dz = x[2] - a[2];
   const double t = dx * u[0] + dy * u[1] + dz * u[2];
   const double hx = dx - t * u[0], hy = dy - t * u[1], hz = dz - t * u[2];
+  return cauchy_segment_at(t, hx * hx + hy * hy + hz * hz, l, s);
+}
+
+double cauchy_segment_at(double t, double h2, double l, double s) {
+  if (s == 0.0) return l;
   const double s2 = s * s;
-  const double P = 1.0 + s2 * (hx * hx + hy * hy + hz * hz);
+  const double P = 1.0 + s2 * h2;
   const double p = std::sqrt(P);
   const double X = P - s2 * t * (l - t);
   const double Y = s * l * p;

@@ -37,6 +37,9 @@ double theta_minus_sin_cos(double theta);
 
 // One segment's integral (the formula above); l > 0 and the unit direction u are given.
 double cauchy_segment(const double* a, const double* u, double l, double s, const double* x);
+// The same from the point's coordinates along the segment, t, and its squared distance from the
+// segment's line, h2 (what cauchy_segment computes them as).
+double cauchy_segment_at(double t, double h2, double l, double s);
 
 // The per-segment quantities that do not depend on the point, in structure-of-arrays form,
 // padded to a multiple of 4 segments with inactive ones (active = 0).

@@ -6,7 +6,26 @@
 #include "lib/batch_call.h"
 #include "lib/cauchy_segments.h"
 #include "lib/common.h"
+#include "lib/convolution_internals.h"
 #include "lib/functions.h"
+
+namespace hfvox::lib::detail {
+
+double line_r_threshold(double s, double R, double l) {
+  const double pT2 = 1.0 + s * s * R * R;
+  const double qT2 = pT2 + s * s * l * l;
+  return l / (2.0 * pT2 * qT2) + std::atan(s * l / std::sqrt(pT2)) / (2.0 * s * pT2 * std::sqrt(pT2));
+}
+
+// Rotation by the angle -angle (radians in `c`, `s`) about the unit axis (i, j, k), applied to v.
+void rotate_about_axis(double i, double j, double k, double c, double s, const double* v, double* out) {
+  const double one_c = 1.0 - c;
+  out[0] = (c + i * i * one_c) * v[0] + (-k * s + i * j * one_c) * v[1] + (j * s + k * i * one_c) * v[2];
+  out[1] = (k * s + i * j * one_c) * v[0] + (c + j * j * one_c) * v[1] + (-i * s + j * k * one_c) * v[2];
+  out[2] = (-j * s + k * i * one_c) * v[0] + (i * s + j * k * one_c) * v[1] + (c + k * k * one_c) * v[2];
+}
+
+}  // namespace hfvox::lib::detail
 
 namespace hfvox::lib::fn {
 
@@ -114,9 +133,7 @@ double conv_line_r(const ArrayRef* args, int, CallContext& ctx) {
       ctx.raise(ErrorKind::Model, "hfConvLineR: a segment has zero length");
       continue;
     }
-    const double pT2 = 1.0 + s * s * R * R;
-    const double qT2 = pT2 + s * s * l * l;
-    threshold = l / (2.0 * pT2 * qT2) + std::atan(s * l / std::sqrt(pT2)) / (2.0 * s * pT2 * std::sqrt(pT2));
+    threshold = line_r_threshold(s, R, l);
     const double u[3] = {ex / l, ey / l, ez / l};
     if (f < 1.0) f = std::fmin(f + cauchy_segment(a, u, l, s, x), 1.0);
   }
@@ -151,15 +168,8 @@ double arc_integral(double r, double s2, double th, double x, double y, double z
   return f1 + f2;
 }
 
-// Rotation by the angle -angle (radians in `c`, `s`) about the unit axis (i, j, k), applied to v.
-void rotate_about_axis(double i, double j, double k, double c, double s, const double* v, double* out) {
-  const double one_c = 1.0 - c;
-  out[0] = (c + i * i * one_c) * v[0] + (-k * s + i * j * one_c) * v[1] + (j * s + k * i * one_c) * v[2];
-  out[1] = (k * s + i * j * one_c) * v[0] + (c + j * j * one_c) * v[1] + (-i * s + j * k * one_c) * v[2];
-  out[2] = (-j * s + k * i * one_c) * v[0] + (i * s + j * k * one_c) * v[1] + (c + k * k * one_c) * v[2];
-}
-
 }  // namespace
+
 
 // hfConvArc(x, center, radius, theta, axis, angle, S, T): arcs of radius radius_k and opening
 // theta_k degrees in the plane through center_k, turned by angle_k degrees about axis_k. The

@@ -94,6 +94,17 @@ double NoiseTables::gradient_noise(double x, double y, double z) const {
   return std::clamp(lerp(sz, c0, c1) * kNoiseScale, -1.0, 1.0);
 }
 
+void NoiseTables::cell_gradients(double fx, double fy, double fz, Gradient out[8]) const {
+  const int bx0 = lattice_index(fx), by0 = lattice_index(fy), bz0 = lattice_index(fz);
+  const int bx1 = (bx0 + 1) & 255, by1 = (by0 + 1) & 255, bz1 = (bz0 + 1) & 255;
+  const int i = perm_[bx0], j = perm_[bx1];
+  const int row[4] = {perm_[i + by0], perm_[j + by0], perm_[i + by1], perm_[j + by1]};  // (cx, cy) = 00, 10, 01, 11
+  for (int c = 0; c < 4; ++c) {
+    out[c] = grad_[row[c] + bz0];
+    out[c + 4] = grad_[row[c] + bz1];
+  }
+}
+
 double NoiseTables::turbulence(const double* p, double freq) const {
   double t = 0.0;
   // The original halves freq until it drops below 1; a NaN or infinite freq gives no octaves.

@@ -72,6 +72,14 @@ class NoiseTables {
   // g(x, y, z) above: continuous, in [-1, 1], 0 at lattice points.
   double gradient_noise(double x, double y, double z) const;
 
+  struct Gradient {
+    double x, y, z;
+  };
+  // The gradients at the corners of the lattice cell whose lowest corner is (fx, fy, fz)
+  // (whole numbers, e.g. floor(x)), as gradient_noise picks them: corner (cx, cy, cz) in
+  // out[cx + 2 cy + 4 cz]. For bounds of g over a box (lib/interval/noise.cpp).
+  void cell_gradients(double fx, double fy, double fz, Gradient out[8]) const;
+
   // t(p, freq) above, p a 3-D point.
   double turbulence(const double* p, double freq) const;
 
@@ -82,9 +90,6 @@ class NoiseTables {
                          double* out, detail::SimdLevel level) const;
 
  private:
-  struct Gradient {
-    double x, y, z;
-  };
   std::uint64_t seed_;
   std::array<std::uint16_t, 512> perm_{};
   std::array<Gradient, 512> grad_{};

@@ -168,5 +168,50 @@ void BM_TurbulenceSteamBatch(benchmark::State& state) {
 }
 BENCHMARK(BM_TurbulenceSteamBatch)->Args({150, 0})->Args({150, 2})->Args({800, 2});
 
+// The inclusion functions (Function::interval) on boxes of k x k x k voxels of the 200^3 grid
+// (argument: k, 8 or 32 as the adaptive voxelizer's blocks), one box per voxel of the slice:
+// items/s compare with the per-point calls above (an interval call per box, not per point).
+template <class MakeArgs>
+void interval_calls(benchmark::State& state, const char* name, MakeArgs make_args) {
+  const Function* f = find_function(name);
+  const double h = 0.5 * 16.0 / 200 * static_cast<double>(state.range(0));
+  const std::vector<double> pts = slice_points();
+  NoiseTables noise;
+  IntervalContext ctx(&noise);
+  std::vector<std::vector<Interval>> args = make_args();  // no in-out arrays: reused
+  std::vector<IntervalRef> refs;
+  for (auto& a : args) refs.push_back({a.data(), static_cast<int>(a.size())});
+  double sum = 0;
+  for (auto _ : state) {
+    for (size_t k = 0; k < pts.size(); k += 3) {
+      for (int i = 0; i < 3; ++i) args[0][i] = {pts[k + i] - h, pts[k + i] + h};
+      sum += f->interval(refs.data(), static_cast<int>(refs.size()), ctx).hi;
+    }
+  }
+  benchmark::DoNotOptimize(sum);
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(pts.size() / 3));
+}
+
+std::vector<Interval> points(const std::vector<double>& v) {
+  std::vector<Interval> r;
+  for (double e : v) r.push_back(Interval::point(e));
+  return r;
+}
+
+void BM_ConvCurveSteamInterval(benchmark::State& state) {
+  const std::vector<Interval> v = points(steam_vertices()), s = points(std::vector<double>(9, 1.5));
+  interval_calls(state, "hfconvcurve", [&] {
+    return std::vector<std::vector<Interval>>{std::vector<Interval>(3), v, s, {Interval::point(0.1)}};
+  });
+}
+BENCHMARK(BM_ConvCurveSteamInterval)->Arg(8)->Arg(32);
+
+void BM_TurbulenceSteamInterval(benchmark::State& state) {
+  interval_calls(state, "hfa_turbulence", [] {
+    return std::vector<std::vector<Interval>>{std::vector<Interval>(3), {Interval::point(1.5)}};
+  });
+}
+BENCHMARK(BM_TurbulenceSteamInterval)->Arg(1)->Arg(8)->Arg(32);
+
 }  // namespace
 }  // namespace hfvox::lib

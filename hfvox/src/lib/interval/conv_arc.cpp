@@ -1,0 +1,146 @@
+// hfConvArc's inclusion function (lib/convolution.cpp). Each arc is turned into its frame as
+// fn does (a rotation: distances are kept), split at 180 degrees as fn splits it, and bounded
+// by kernel_bounds.h from the distances between the box and each part (the kernel integrated
+// over the arc's angle: mu is the part's angle in radians) and fn's value at the box's centre.
+// As fn, the call writes theta clamped to 180 and angle + EPS back.
+//
+// Arcs whose parameters vary over the box get [0, their total angle]; an arc whose opening may
+// be negative (the closed form is not the integral there) or whose axis is degenerate (fn's
+// "rotation" is not one) makes the result the whole line.
+#include <algorithm>
+#include <cmath>
+
+#include "lib/common.h"
+#include "lib/convolution_internals.h"
+#include "lib/functions.h"
+#include "lib/interval/bounds.h"
+#include "lib/interval/interval_functions.h"
+#include "lib/interval/kernel_bounds.h"
+
+namespace hfvox::lib::inclusion {
+
+using detail::kEps;
+
+namespace {
+
+constexpr double kPiOriginal = 3.141592;  // fn's degrees-to-radians constant
+constexpr double kRd = kPiOriginal / 180.0;
+constexpr double kTwoPi = 6.283185307179586;
+// The closed form's error: well below 1e-9 of the field's scale in the tests against
+// quadrature (tests/hfvox/lib/convolution_test.cpp), also far away.
+constexpr double kArcRelError = 1e-8;
+
+// The smallest and largest distance from q (in the arc's frame) to the arc r (cos t, sin t, 0),
+// t in [0, th], 0 <= th <= pi.
+void arc_distances(const double* q_in, double r, double th, double* near, double* far) {
+  // r < 0 puts the arc on the opposite side: reflect q instead.
+  const double q[3] = {r < 0 ? -q_in[0] : q_in[0], r < 0 ? -q_in[1] : q_in[1], q_in[2]};
+  const double ar = std::fabs(r);
+  const double rho = std::hypot(q[0], q[1]);
+  *far = std::hypot(rho + ar, q[2]) * (1 + 1e-12);
+  double phi = std::atan2(q[1], q[0]);
+  if (phi < 0) phi += kTwoPi;
+  constexpr double kMargin = 1e-9;  // near the ends count the circle's distance (a lower bound)
+  double d;
+  if (rho == 0 || phi <= th + kMargin || phi >= kTwoPi - kMargin) {
+    d = std::hypot(rho - ar, q[2]);
+  } else {
+    auto dist = [&](double t) { return std::hypot(std::hypot(q[0] - ar * std::cos(t), q[1] - ar * std::sin(t)), q[2]); };
+    d = std::min(dist(0.0), dist(th));
+  }
+  *near = d * (1 - 1e-12);
+}
+
+// Adds arc k's parts to `bound` for the box `box`; false where the arc's frame is degenerate.
+bool add_arc_parts(const IntervalRef* args, int k, const BoxCentre& box, FieldBound* bound) {
+  const double cx = array(args, 1)[3 * k].lo, cy = array(args, 1)[3 * k + 1].lo, cz = array(args, 1)[3 * k + 2].lo;
+  const double r = array(args, 2)[k].lo, theta = array(args, 3)[k].lo, s = array(args, 6)[k].lo;
+  const double ang = array(args, 5)[k].lo + kEps;
+  double i = array(args, 4)[3 * k].lo + kEps, j = array(args, 4)[3 * k + 1].lo + kEps,
+         kk = array(args, 4)[3 * k + 2].lo + kEps;
+  const double len = std::sqrt(i * i + j * j + kk * kk);
+  if (!(len >= kEps * (1 + 1e-9))) return false;  // fn divides by kEps instead: not a rotation
+  i /= len;
+  j /= len;
+  kk /= len;
+  const double rel[3] = {box.c[0] - cx, box.c[1] - cy, box.c[2] - cz};
+  double local[3];
+  detail::rotate_about_axis(i, j, kk, std::cos(kRd * -ang), std::sin(kRd * -ang), rel, local);
+  auto add_part = [&](const double* q, double th) {
+    double near, far;
+    arc_distances(q, r, th, &near, &far);
+    bound->add(th, s, std::max(0.0, near - box.radius), far + box.radius);
+  };
+  const double opening = std::min(theta, 360.0);
+  if (opening > 180.0) {
+    double turned[3];
+    detail::rotate_about_axis(0.0, 0.0, 1.0, std::cos(kRd * -180.0), std::sin(kRd * -180.0), local, turned);
+    add_part(turned, (opening - 180.0) * kRd);
+    add_part(local, 180.0 * kRd);
+  } else {
+    add_part(local, opening * kRd);
+  }
+  return true;
+}
+
+// fn's value for arc k alone at the point p (T = 0), or NaN.
+double arc_at(const IntervalRef* args, int k, const double* p) {
+  double x[3] = {p[0], p[1], p[2]};
+  double center[3], axis[3];
+  for (int i = 0; i < 3; ++i) {
+    center[i] = array(args, 1)[3 * k + i].lo;
+    axis[i] = array(args, 4)[3 * k + i].lo;
+  }
+  double radius = array(args, 2)[k].lo, theta = array(args, 3)[k].lo, angle = array(args, 5)[k].lo;
+  double s = array(args, 6)[k].lo, t = 0.0;
+  const ArrayRef refs[8] = {{x, 3}, {center, 3}, {&radius, 1}, {&theta, 1}, {axis, 3}, {&angle, 1}, {&s, 1}, {&t, 1}};
+  CallContext call(nullptr);
+  const double v = fn::conv_arc(refs, 8, call);
+  return call.raised() ? NAN : v;
+}
+
+bool arc_is_constant(const IntervalRef* args, int k) {
+  return all_points(array(args, 1) + 3 * k, 3) && array(args, 2)[k].is_point() && array(args, 3)[k].is_point() &&
+         all_points(array(args, 4) + 3 * k, 3) && array(args, 5)[k].is_point() && array(args, 6)[k].is_point();
+}
+
+}  // namespace
+
+Interval conv_arc(IntervalRef* args, int, IntervalContext&) {
+  const Interval* x = array(args, 0);
+  const int n = size(args, 6);
+  Interval* theta = array_inout(args, 3);
+  Interval* angle = array_inout(args, 5);
+  bool whole = false;
+  for (int k = 0; k < n; ++k) whole = whole || theta[k].lo < 0.0;
+  Interval f = Interval::point(0.0);
+  const bool finite_box = all_finite(x, 3);
+  const BoxCentre box = centre_of(x);
+  for (int k = 0; k < n && !whole; ++k) {
+    const double opening = std::min(theta[k].hi, 360.0) * kRd;
+    if (finite_box && arc_is_constant(args, k)) {
+      FieldBound bound;
+      if (!add_arc_parts(args, k, box, &bound)) {
+        whole = true;
+        break;
+      }
+      const double err = kArcRelError * bound.kernel_at_nearest() + 1e-300;
+      f = f + bound.over_box(arc_at(args, k, box.c), box.radius, err);
+    } else {
+      const double err = kArcRelError * opening + 1e-300;
+      f = f + Interval{-err, opening + err};
+    }
+  }
+  // The new theta and angle (theta clamped at 360 then at 180; angle + EPS).
+  for (int k = 0; k < n; ++k) {
+    theta[k] = {std::min(theta[k].lo, 180.0), std::min(theta[k].hi, 180.0)};
+    angle[k] = {angle[k].lo + kEps, angle[k].hi + kEps};
+  }
+  if (whole) return Interval::whole();
+  // fn's sum of the arcs in order, a non-finite sum taken as 0 (finite_or), minus T.
+  f = widen_rel(f, (n + 4) * DBL_EPSILON);
+  if (!finite_box) f = interval::hull(f, 0.0);
+  return f - scalar(args, 7);
+}
+
+}  // namespace hfvox::lib::inclusion
