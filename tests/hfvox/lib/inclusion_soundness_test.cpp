@@ -2,7 +2,8 @@
 // boxes of many sizes around the samples of inclusion_samples.cpp (points, 1e-9 wide, unit,
 // huge, half-infinite, the whole line; straddling the samples' zeros and domain edges), and
 // points inside each box (its corners and random points): the point's value and its in-out
-// values lie in the box's intervals, and every error the point raises is flagged. Values are
+// values lie in the box's intervals, and every error the point raises is flagged. Functions with
+// a batch entry point (the vector kernels) are checked on its values too. Values are
 // compared after the table's saturation (registry.cpp), as the evaluator sees them: an infinite
 // bound stands for +-DBL_MAX, whole() for any value and a possible model error.
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <set>
 #include <sstream>
@@ -115,6 +117,29 @@ class BoxMaker {
   std::mt19937_64 rng_;
 };
 
+// The batch entry point's value at the point p (one lane; the arguments that are not the
+// point's passed as uniform, as the evaluator passes a model's constants).
+double batch_value(const Function& f, const Point& p, const std::vector<bool>& varying) {
+  std::vector<std::vector<const double*>> lanes(p.size());
+  std::vector<BatchArg> args;
+  for (size_t i = 0; i < p.size(); ++i) {
+    BatchArg a;
+    a.size = static_cast<int>(p[i].size());
+    if (varying[i]) {
+      for (const double& v : p[i]) lanes[i].push_back(&v);
+      a.lanes = lanes[i].data();
+    } else {
+      a.uniform = p[i].data();
+    }
+    args.push_back(a);
+  }
+  double out = 0;
+  std::uint32_t errors = 0;
+  BatchContext ctx(&noise(), &errors);
+  f.batch(args.data(), static_cast<int>(args.size()), 1, &out, ctx);
+  return out;
+}
+
 // Checks one sample of one function: `boxes` boxes, `points` points in each. Returns the number
 // of failures (each reported once, at most a few per sample).
 int check_sample(const Function& f, const Sample& sample, unsigned seed, int boxes, int points) {
@@ -160,6 +185,10 @@ int check_sample(const Function& f, const Sample& sample, unsigned seed, int box
           if (!holds(out[i][j], values[i][j]))
             why = "in-out argument " + std::to_string(i) + "[" + std::to_string(j) + "] = " +
                   std::to_string(values[i][j]) + " outside " + show(out[i][j]);
+      }
+      if (why.empty() && f.batch) {
+        const double vb = batch_value(f, pt, varying);
+        if (!holds(r, vb)) why = "batch value " + std::to_string(vb) + " outside " + show(r);
       }
       if (why.empty() && ctx.raised()) {
         const bool flagged = (ictx.may_raise_bits() >> static_cast<unsigned>(ctx.kind())) & 1u;

@@ -1,0 +1,226 @@
+// The inclusion functions are tight where culling needs them: boxes far from a convolution
+// skeleton or outside a primitive prove the sign, intervals shrink to the point's value as the
+// box shrinks (at least linearly), and noise and turbulence over small boxes are narrow.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "inclusion_samples.h"
+#include "lib/library.h"
+#include "lib/noise.h"
+
+namespace hfvox::lib {
+namespace {
+
+using interval::Interval;
+
+const NoiseTables& noise() {
+  static const NoiseTables tables;
+  return tables;
+}
+
+std::vector<Interval> points(const std::vector<double>& v) {
+  std::vector<Interval> r;
+  for (double e : v) r.push_back(Interval::point(e));
+  return r;
+}
+std::vector<Interval> cube(const std::vector<double>& c, double width) {
+  std::vector<Interval> r;
+  for (double e : c) r.push_back({e - width / 2, e + width / 2});
+  return r;
+}
+
+// The function's interval over the arguments (in-out arrays' new intervals into *out).
+Interval bound(const char* name, std::vector<std::vector<Interval>> args,
+               std::vector<std::vector<Interval>>* out = nullptr) {
+  const Function* f = find_function(name);
+  std::vector<IntervalRef> refs;
+  for (auto& a : args) refs.push_back({a.data(), static_cast<int>(a.size())});
+  IntervalContext ctx(&noise());
+  const Interval r = f->interval(refs.data(), static_cast<int>(refs.size()), ctx);
+  if (out) *out = args;
+  return r;
+}
+
+double value(const char* name, std::vector<std::vector<double>> args) {
+  const Function* f = find_function(name);
+  std::vector<ArrayRef> refs;
+  for (auto& a : args) refs.push_back({a.data(), static_cast<int>(a.size())});
+  CallContext ctx(&noise());
+  return f->fn(refs.data(), static_cast<int>(refs.size()), ctx);
+}
+
+const std::vector<double> kSteamVertex = {0, -6, 0, 0, -5, 0, 0, -4, 0, 0, -2, 0, 0, 0, 0,
+                                          0, 2,  0, 0, 4,  0, 0, 6,  0, 0, 8,  0, 0, 10, 0};
+const std::vector<double> kThinVertex = {0, -8, 0, -2, -6, 0, -1.7, -4, 0, -1, -2, 0, -0.3, 0, 0,
+                                         0, 2,  0, -0.3, 4, 0, -1,  6,  0, -1.4, 8, 0, -1, 10, 0};
+
+// The width of f's interval over cubes of width h around c shrinks at least linearly: each
+// tenfold smaller cube gives an interval at least 5 times narrower, down to rounding, and every
+// interval holds the centre's value.
+template <class Bound, class Value>
+void expect_converges(Bound bound_at, Value value_at, const std::vector<double>& c, const char* what) {
+  const double v = value_at(c);
+  double previous = INFINITY;
+  for (double h : {0.1, 0.01, 1e-3, 1e-4, 1e-5}) {
+    const Interval r = bound_at(c, h);
+    EXPECT_TRUE(r.contains(v)) << what << " h " << h;
+    const double floor = 1e-12 * (1 + std::fabs(v));
+    EXPECT_LE(r.width(), std::max(previous / 5, floor)) << what << " h " << h;
+    previous = r.width();
+  }
+}
+
+TEST(ConvCurveBounds, ABlockFarFromTheSteamSkeletonIsBelowItsThreshold) {
+  // A 32^3 block of the 200^3 grid over [-8, 8]^3 (2.56 wide), 3 units from the plume's axis.
+  const Interval r = bound("hfconvcurve", {{{3, 5.56}, {0, 2.56}, {3, 5.56}}, points(kSteamVertex),
+                                           points(std::vector<double>(9, 1.5)), points({0.1})});
+  EXPECT_LT(r.hi, 0.0);
+}
+
+TEST(ConvCurveBounds, ABlockAcrossTheSteamSurfaceIsUndecided) {
+  const Interval r = bound("hfconvcurve", {cube({1.2, 3.3, 0.4}, 0.64), points(kSteamVertex),
+                                           points(std::vector<double>(9, 1.5)), points({0.1})});
+  EXPECT_LT(r.lo, 0.0);
+  EXPECT_GT(r.hi, 0.0);
+}
+
+TEST(ConvCurveBounds, WidthShrinksLinearlyAroundAPointNearTheSurface) {
+  for (const auto* vertex : {&kSteamVertex, &kThinVertex})
+    for (const std::vector<double>& c : {std::vector<double>{1.2, 3.3, 0.4}, {-0.7, -6.5, 0.9}, {0.1, 9.7, -0.2}}) {
+      expect_converges(
+          [&](const std::vector<double>& p, double h) {
+            return bound("hfconvcurve", {cube(p, h), points(*vertex), points(std::vector<double>(9, 1.5)), points({0.1})});
+          },
+          [&](const std::vector<double>& p) { return value("hfconvcurve", {p, *vertex, std::vector<double>(9, 1.5), {0.1}}); },
+          c, "hfConvCurve");
+    }
+}
+
+// The share of the samples of an n^3 grid over [-8, 8]^3 (voxel centres) in blocks whose
+// hfConvCurve interval is below 0: 32^3 blocks, and the 8^3 blocks of those that are not, as the
+// adaptive voxelizer subdivides.
+double culled_share(const std::vector<double>& vertex, double s, double T, int n) {
+  const double d = 16.0 / n;
+  auto outside = [&](int x0, int y0, int z0, int size, long* samples) {
+    const int e[3] = {std::min(size, n - x0), std::min(size, n - y0), std::min(size, n - z0)};
+    const int o[3] = {x0, y0, z0};
+    std::vector<Interval> box;
+    for (int i = 0; i < 3; ++i) box.push_back({-8 + (o[i] + 0.5) * d, -8 + (o[i] + e[i] - 0.5) * d});
+    *samples = static_cast<long>(e[0]) * e[1] * e[2];
+    return bound("hfconvcurve", {box, points(vertex), points(std::vector<double>(9, s)), points({T})}).hi < 0;
+  };
+  long culled = 0, samples = 0;
+  for (int z = 0; z < n; z += 32)
+    for (int y = 0; y < n; y += 32)
+      for (int x = 0; x < n; x += 32) {
+        if (outside(x, y, z, 32, &samples)) {
+          culled += samples;
+          continue;
+        }
+        for (int k = z; k < std::min(z + 32, n); k += 8)
+          for (int j = y; j < std::min(y + 32, n); j += 8)
+            for (int i = x; i < std::min(x + 32, n); i += 8)
+              if (outside(i, j, k, 8, &samples)) culled += samples;
+      }
+  return static_cast<double>(culled) / (static_cast<double>(n) * n * n);
+}
+
+TEST(ConvCurveBounds, BlocksProveMostOfTheSteamAndThinSmokeGridsOutsideThePlume) {
+  // 98.2% of steam's 200^3 samples are 0 (issue 13); the skeleton's bound alone proves most.
+  const double steam = culled_share(kSteamVertex, 1.5, 0.1, 200);
+  const double thin = culled_share(kThinVertex, 1.0, 1.0, 200);
+  std::printf("hfConvCurve < 0 proven on 200^3 blocks: steam %.1f%%, thinsmoke %.1f%% of the samples\n", 100 * steam,
+              100 * thin);
+  EXPECT_GE(steam, 0.95);
+  EXPECT_GE(thin, 0.95);
+}
+
+TEST(ConvolutionBounds, BoxesFarFromEverySkeletonAreBelowTheThreshold) {
+  // Each skeleton of inclusion_samples within 2 units of the origin; a box 10 units away.
+  const std::vector<Interval> far = cube({10, -10, 10}, 2.0);
+  const auto& samples = testing::inclusion_samples();
+  for (const char* name : {"hfconvpoint", "hfconvline", "hfconvcurve", "hfconvarc", "hfconvtriangle", "hfconvmesh"}) {
+    const testing::Sample& s = samples.at(name)[0];
+    std::vector<std::vector<Interval>> args;
+    for (const auto& a : s.args) args.push_back(points(a));
+    args[0] = far;
+    const Interval r = bound(name, args);
+    EXPECT_LT(r.hi, 0.0) << name;
+  }
+}
+
+TEST(NoiseBounds, SmallBoxesGetNarrowIntervals) {
+  for (const std::vector<double>& c : {std::vector<double>{0.3, -0.7, 1.1}, {12.41, 3.05, -7.9}, {-100.2, 55.5, 0.01}}) {
+    for (double h : {1e-2, 1e-4, 1e-6}) {
+      const Interval t = bound("hfa_turbulence", {cube(c, h), points({1.5})});
+      const Interval n = bound("hfa_noisep", {cube(c, h)});
+      // The noise changes by at most a few units per lattice unit.
+      EXPECT_LE(t.width(), 10 * 1.5 * h) << c[0] << " h " << h;
+      EXPECT_LE(n.width(), 10 * h) << c[0] << " h " << h;
+    }
+  }
+}
+
+TEST(NoiseBounds, TurbulenceOverALargeBoxIsItsRange) {
+  const Interval t = bound("hfa_turbulence", {cube({0, 0, 0}, 100), points({1.5})});
+  EXPECT_GE(t.lo, 0.0);
+  EXPECT_LE(t.hi, 1 / 1.5 + 1e-9);
+}
+
+TEST(PrimitiveBounds, SphereCylinderAndBlockAreExactOnBoxes) {
+  // hfSphere(x, 0, 1) over [1, 2]^3: 1 - |x|^2 from 1 - 12 to 1 - 3.
+  const Interval s = bound("hfsphere", {{{1, 2}, {1, 2}, {1, 2}}, points({0, 0, 0}), points({1})});
+  EXPECT_EQ(s.lo, -11.0);
+  EXPECT_EQ(s.hi, -2.0);
+  const Interval c = bound("hfcylindery", {{{5, 6}, {-100, 100}, {-1, 1}}, points({0, 0, 0}), points({4})});
+  EXPECT_EQ(c.hi, 16.0 - 25.0);
+  // models/turbulence_cube.hf's block: negative on a box outside it, positive on one inside.
+  const std::vector<std::vector<Interval>> corner = {points({-5, -5, -5}), points({10}), points({10}), points({10})};
+  auto block = [&](std::vector<Interval> x) {
+    std::vector<std::vector<Interval>> args = {x};
+    args.insert(args.end(), corner.begin(), corner.end());
+    return bound("hfblock", args);
+  };
+  EXPECT_LT(block(cube({6, 0, 0}, 1)).hi, 0.0);
+  EXPECT_GT(block(cube({0, 1, -2}, 2)).lo, 0.0);
+}
+
+// Functions whose bound does not shrink to the point's value, with the reason (see
+// hfvox/src/lib/README.md).
+const std::set<std::string> kNotConvergent = {
+    "hfdellipsoid",  // its sign only: the value comes from an iteration without an error bound
+    "hfdint",        // its first sample is in the blend's quartic region: the root's sign only
+};
+
+TEST(InclusionFunctions, EveryBoundShrinksToThePointsValueAsItsBoxShrinks) {
+  // Each function's first sample, its point's arguments in cubes of width h: the result and
+  // every in-out element narrow down to the point's values (parameters stay constants).
+  for (const Function& f : all_functions()) {
+    if (kNotConvergent.count(std::string(f.name))) continue;
+    const testing::Sample& s = testing::inclusion_samples().at(std::string(f.name))[0];
+    std::vector<bool> varying(s.args.size(), false);
+    for (int i : s.varying) varying[i] = true;
+    double previous = INFINITY;
+    for (double h : {1e-3, 1e-6}) {
+      std::vector<std::vector<Interval>> args, out;
+      for (size_t i = 0; i < s.args.size(); ++i) args.push_back(varying[i] ? cube(s.args[i], h) : points(s.args[i]));
+      const Interval r = bound(std::string(f.name).c_str(), args, &out);
+      double width = r.width();
+      for (size_t i = 0; i < out.size(); ++i)
+        if (f.params[i].kind == ParamKind::ArrayInOut)
+          for (const Interval& e : out[i]) width = std::max(width, e.width());
+      EXPECT_TRUE(std::isfinite(width)) << f.name << " h " << h;
+      if (h < 1e-3) EXPECT_LE(width, std::max(previous / 100, 1e-9)) << f.name << " h " << h;
+      previous = width;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace hfvox::lib
