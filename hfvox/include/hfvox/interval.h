@@ -8,7 +8,10 @@
 #include <limits>
 
 namespace hfvox {
+namespace interval {
 
+// In namespace interval, where the arithmetic on it lives (found by argument-dependent lookup);
+// hfvox::Interval is the name to use.
 struct Interval {
   double lo = 0.0, hi = 0.0;
 
@@ -24,5 +27,9 @@ struct Interval {
   double mid() const { return 0.5 * lo + 0.5 * hi; }
   double magnitude() const { return std::max(std::fabs(lo), std::fabs(hi)); }  // max |v|
 };
+
+}  // namespace interval
+
+using interval::Interval;
 
 }  // namespace hfvox

@@ -23,9 +23,9 @@
 
 #include "hfvox/interval.h"
 
-namespace hfvox {
+namespace hfvox::interval {
 
-// The ring operations, beside Interval itself so that argument-dependent lookup finds them.
+// The ring operations.
 inline Interval operator-(const Interval& a) { return {-a.hi, -a.lo}; }
 
 inline Interval operator+(const Interval& a, const Interval& b) {
@@ -41,11 +41,6 @@ inline Interval operator*(const Interval& a, const Interval& b) {
   return {std::min(std::min(p1, p2), std::min(p3, p4)), std::max(std::max(p1, p2), std::max(p3, p4))};
 }
 
-}  // namespace hfvox
-
-namespace hfvox::interval {
-
-using hfvox::Interval;
 
 // [a, b] from two values in either order; NaN in either gives whole().
 inline Interval ordered(double a, double b) {

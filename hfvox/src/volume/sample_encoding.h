@@ -2,7 +2,8 @@
 // whose bounds prove every sample stores the same thing can be filled without evaluating it:
 //
 //   unit(v)    = (v - lo) / (hi - lo)          the value range mapped onto [0, 1]
-//   clamp      below 0 -> 0 (counted "below"), above 1 -> 1 (counted "above")
+//   clamp      below 0 -> 0 (counted "below"), above 1 -> 1 (counted "above"); -0 -> +0 (a zero
+//              value may come out with either sign, which no bound can tell apart)
 //   stored(d)  = the bits the file keeps: float(d) for Float32, round(d * max) for integers
 //
 // Every step is non-decreasing in v (rounding included), so the samples of values between
@@ -26,7 +27,7 @@ class SampleEncoding {
   npr::SampleType type() const { return type_; }
   double unit(double v) const { return (v - lo_) * inv_width_; }
   static Clamp clamp_of(double d) { return d < 0.0 ? Clamp::Below : d > 1.0 ? Clamp::Above : Clamp::Inside; }
-  static double clamped(double d) { return d < 0.0 ? 0.0 : d > 1.0 ? 1.0 : d; }
+  static double clamped(double d) { return d <= 0.0 ? 0.0 : d > 1.0 ? 1.0 : d; }
   // The raw sample (as npr::Volume::raw gives it back) that storing the clamped density d keeps.
   std::uint32_t stored(double d) const;
 

@@ -171,6 +171,23 @@ TEST(AdaptiveVoxelizer, BlocksOfDensityAboveTheRangeAreFilledWithOnesWithoutEval
   EXPECT_EQ(r.volume.density(0), 1.0);
 }
 
+// Zero times a negative number is -0: a zero value has a sign the bounds cannot know, so both
+// paths store every zero as +0.
+const char* kSignedZeros = R"(
+my_model(x[3], a[1], s[1]) {
+  s[1] = x[1] * 0 + max(x[2], 0) * 0.1;
+  my_model = 1;
+}
+)";
+
+TEST(AdaptiveVoxelizer, AZeroOfEitherSignIsStoredAsPlusZero) {
+  const Model m = compile_for(kSignedZeros, SampledQuantity::attr(1));
+  const SampleGrid g = grid_of(40, SampleCentring::Voxel, 2.0);
+  expect_same_as_dense(m, g, SampledQuantity::attr(1), npr::SampleType::Float32);
+  const Sampled r = sample(m, g, SampledQuantity::attr(1), npr::SampleType::Float32, true);
+  EXPECT_EQ(r.volume.raw(0), 0u) << "x[1] * 0 at x[1] < 0 is -0, stored as +0";
+}
+
 TEST(AdaptiveVoxelizer, GridsThatAreNotMultiplesOfABlockAreCoveredOnce) {
   const Model m = compile_for(kSmallBall, SampledQuantity::attr(1));
   for (std::array<int, 3> res : {std::array<int, 3>{1, 1, 1}, {7, 33, 65}, {40, 9, 17}})
@@ -199,8 +216,9 @@ TEST(AdaptiveVoxelizer, RandomProgramsStoreWhatEvaluatingEverySampleStores) {
     if (m->info().x_dim != 3) continue;
     ++compiled;
     try {
-      expect_same_as_dense(*m, grid_of(20, SampleCentring::Voxel, 3.0), SampledQuantity::attr(1),
-                           npr::SampleType::UInt8, {-1, 1}, 0.0, p.source);
+      const npr::SampleType type = compiled % 2 ? npr::SampleType::Float32 : npr::SampleType::UInt8;
+      expect_same_as_dense(*m, grid_of(20, SampleCentring::Voxel, 3.0), SampledQuantity::attr(1), type,
+                           compiled % 3 ? ValueRange{-1, 1} : ValueRange{0, 1}, 0.0, p.source);
     } catch (const StepLimitError&) {
       // a runaway loop: both paths stop (the dense one too), nothing to compare
     }
