@@ -16,13 +16,26 @@ here=$(cd "$(dirname "$0")/../.." && pwd)
 work=$(mktemp -d /tmp/hfvox-bench.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 
+# How each model is sampled: as the build's volumes are (cmake/Volumes.cmake), the 4-D smoke at
+# the middle of its animation, and the turbulence cube over the cube itself, where it has density
+# everywhere (nothing can be culled: the cost of trying).
+settings() {
+  case $1 in
+    steam) echo "--bbox -8,-8,-8,8,8,8 --range 0,0.25" ;;
+    thinsmoke) echo "--bbox -8,-8,-8,8,8,8 --range 0,0.3" ;;
+    smoke4d) echo "--bbox -8,-8,-8,8,8,8 --range 0,0.5 --time 0.5" ;;
+    turbulence_cube) echo "--bbox -5,-5,-5,5,5,5" ;;
+    *) echo "--bbox -8,-8,-8,8,8,8" ;;
+  esac
+}
+
 # median wall seconds of `hfvox voxelize MODEL ARGS...` over $repeat runs
 wall() {
   local model=$1; shift
   local times=()
   for _ in $(seq "$repeat"); do
-    /usr/bin/time -f "%e" -o "$work/t" "$hfvox" voxelize "$model" -o "$work/v.df3" --bbox -8,-8,-8,8,8,8 \
-      --format df3-float --range 0,0.25 --quiet "$@" >/dev/null
+    /usr/bin/time -f "%e" -o "$work/t" "$hfvox" voxelize "$model" -o "$work/v.df3" --format df3-float --quiet \
+      "$@" >/dev/null
     times+=("$(cat "$work/t")")
   done
   printf '%s\n' "${times[@]}" | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'
@@ -32,14 +45,12 @@ echo "| model | culled | interval bounds | point evaluations | adaptive, 1 threa
 echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
 for model in "$here"/models/*.hf; do
   name=$(basename "$model" .hf)
-  extra=()
-  grep -q 'x\[4\]' "$model" && extra=(--time 0.5)
+  read -r -a extra <<<"$(settings "$name")"
   start=$(wall "$model" --res 1 --threads 1 "${extra[@]}")
   a1=$(wall "$model" --res "$res" --threads 1 "${extra[@]}")
   d1=$(wall "$model" --res "$res" --threads 1 --dense "${extra[@]}")
   a2=$(wall "$model" --res "$res" --threads 2 "${extra[@]}")
-  summary=$("$hfvox" voxelize "$model" -o "$work/v.df3" --res "$res" --bbox -8,-8,-8,8,8,8 --format df3-float \
-    --range 0,0.25 --threads 1 "${extra[@]}")
+  summary=$("$hfvox" voxelize "$model" -o "$work/v.df3" --res "$res" --format df3-float --threads 1 "${extra[@]}")
   culled=$(sed -n 's/.*culled \([0-9.]*%\).*/\1/p' <<<"$summary")
   bounds=$(sed -n 's/.*(\([0-9]*\) interval bounds).*/\1/p' <<<"$summary")
   evaluated=$(awk -v r="$res" -v c="${culled%\%}" 'BEGIN {printf "%.0f", r * r * r * (100 - c) / 100}')
@@ -48,7 +59,7 @@ for model in "$here"/models/*.hf; do
     printf "| %s | %s | %s | %s | %.3f s | %.3f s | %.1f× | %.3f s | %.2f× |\n", n, c, b, e, A1, D1, D1 / A1, A2, A1 / A2 }'
 done
 echo
-echo "(start-up, the same command at --res 1, subtracted from every time; res ${res}³, df3-float, median of ${repeat})"
+echo "(start-up, the same command at --res 1, subtracted from every time; res ${res}³, df3-float, median of ${repeat}; boxes and ranges: settings() in this script)"
 echo
 /usr/bin/time -f "%e %M" -o "$work/big" "$hfvox" voxelize "$here/models/steam.hf" -o "$work/big.vdb" --res "$big" \
   --bbox -8,-8,-8,8,8,8 --format vdb --range 0,0.25 --threads 2 > "$work/big.txt"

@@ -153,10 +153,13 @@ int run_voxelize(const std::vector<std::string>& args) {
     } else {
       npr::Volume vol(grid.res[0], grid.res[1], grid.res[2], volume::df3_format(format));
       volume::DenseVolumeSink sink(vol);
+      // The file is written as the volume fills, z slab by z slab, while the workers go on.
+      npr::Df3Writer writer(outputs[f], vol);
+      job.samples_ready = [&](std::uint64_t n) { writer.writeSamples(n); };
       st = voxelize_model(sm, model, job, sink);
       bar.finish();
-      refuse_if_every_sample_failed(outputs[f], st);
-      npr::writeDf3File(outputs[f], vol);
+      refuse_if_every_sample_failed(outputs[f], st);  // the writer then leaves nothing behind
+      writer.commit();
     }
     const std::string summary = summary_line(outputs[f], grid, sm.quantity, sopt.range, st, threads);
     if (!sopt.quiet) std::printf("%s\n", summary.c_str());

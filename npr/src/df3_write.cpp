@@ -29,10 +29,11 @@ void putLE(std::vector<std::uint8_t>& out, std::uint32_t v, int width) {
   for (int b = 0; b < width; ++b) out.push_back(std::uint8_t(v >> (8 * b)));
 }
 
-void checkFloats(const Volume& v, const std::string& name) {
+// Samples [first, end) of a Float32 volume must be finite: a reader refuses NaN and infinities.
+void checkFloats(const Volume& v, std::size_t first, std::size_t end, const std::string& name) {
   if (v.type() != SampleType::Float32) return;
   const auto& f = v.samplesFloat();
-  for (std::size_t n = 0; n < f.size(); ++n)
+  for (std::size_t n = first; n < end; ++n)
     if (!std::isfinite(f[n])) {
       const std::size_t nx = std::size_t(v.nx()), ny = std::size_t(v.ny());
       fail(name, std::string("cannot write a ") + (std::isnan(f[n]) ? "NaN" : "infinite") +
@@ -44,47 +45,63 @@ void checkFloats(const Volume& v, const std::string& name) {
 // The file's bytes go out in pieces of at most this many bytes (no second copy of the volume).
 constexpr std::size_t kChunkBytes = std::size_t(4) << 20;
 
-// The samples of v, encoded `width` bytes each in byte order `big`, emitted in pieces: straight
-// from the volume's memory where that is already the file's encoding, else through a buffer.
-void emitSamples(const Volume& v, int width, bool big, const Df3Chunk& emit) {
-  const std::size_t n = v.sampleCount();
+// Checks that the format can hold the volume; the header's bytes.
+std::vector<std::uint8_t> header(const Volume& v, const std::string& name) {
+  if (v.sampleCount() == 0) fail(name, "cannot write an empty volume");
+  const Df3Format& f = v.format();
+  std::vector<std::uint8_t> head;
+  if (f.kind == Df3Kind::Stock) {
+    if (f.type == SampleType::Float32) fail(name, "a stock DF3 cannot hold Float samples");
+    putBE(head, std::uint32_t(v.nx()), 2);
+    putBE(head, std::uint32_t(v.ny()), 2);
+    putBE(head, std::uint32_t(v.nz()), 2);
+    return head;
+  }
+  if (f.type == SampleType::UInt32) fail(name, "an extended DF3 cannot hold 32-bit integer samples");
+  const bool text = f.encoding == Df3Encoding::Text;
+  const std::string h = std::string("[Type] ") + sampleTypeName(f.type) + "\n" +
+                        "[Format] " + (text ? "Text" : "Binary") + "\n" +
+                        "[X_size] " + std::to_string(v.nx()) + "\n" +
+                        "[Y_size] " + std::to_string(v.ny()) + "\n" +
+                        "[Z_size] " + std::to_string(v.nz()) + "\n" +
+                        "[Endian] " + (f.endian == Endian::Big ? "Big" : "Little") + "\n" +
+                        "[Cyclic] " + (f.cyclic ? "On" : "Off") + "\n" + "[Data]\n";
+  return std::vector<std::uint8_t>(h.begin(), h.end());
+}
+
+// Samples [first, end) as the file stores them, emitted in pieces: straight from the volume's
+// memory where that already is the file's encoding, else through a buffer. Text: one x row per
+// line; floats in the shortest form that reads back to the same float.
+void emitSamples(const Volume& v, std::size_t first, std::size_t end, const Df3Chunk& emit) {
+  const Df3Format& f = v.format();
+  const int width = sampleBytes(f.type);
+  const bool text = f.kind == Df3Kind::Extended && f.encoding == Df3Encoding::Text;
+  const bool big = f.kind == Df3Kind::Stock || f.endian == Endian::Big;
   constexpr bool kHostLittle = __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__;
-  const void* memory = v.type() == SampleType::UInt8    ? static_cast<const void*>(v.samples8().data())
-                       : v.type() == SampleType::UInt16 ? static_cast<const void*>(v.samples16().data())
-                       : v.type() == SampleType::UInt32 ? static_cast<const void*>(v.samples32().data())
-                                                        : static_cast<const void*>(v.samplesFloat().data());
-  if (width == 1 || big != kHostLittle) {
-    const std::uint8_t* bytes = static_cast<const std::uint8_t*>(memory);
-    const std::size_t total = n * std::size_t(width);
+  if (!text && (width == 1 || big != kHostLittle)) {
+    const void* memory = v.type() == SampleType::UInt8    ? static_cast<const void*>(v.samples8().data())
+                         : v.type() == SampleType::UInt16 ? static_cast<const void*>(v.samples16().data())
+                         : v.type() == SampleType::UInt32 ? static_cast<const void*>(v.samples32().data())
+                                                          : static_cast<const void*>(v.samplesFloat().data());
+    const std::uint8_t* bytes = static_cast<const std::uint8_t*>(memory) + first * std::size_t(width);
+    const std::size_t total = (end - first) * std::size_t(width);
     for (std::size_t at = 0; at < total; at += kChunkBytes) emit(bytes + at, std::min(kChunkBytes, total - at));
     return;
   }
   std::vector<std::uint8_t> buf;
-  buf.reserve(kChunkBytes);
-  for (std::size_t i = 0; i < n; ++i) {
-    big ? putBE(buf, v.raw(i), width) : putLE(buf, v.raw(i), width);
-    if (buf.size() + std::size_t(width) > kChunkBytes) {
-      emit(buf.data(), buf.size());
-      buf.clear();
-    }
-  }
-  if (!buf.empty()) emit(buf.data(), buf.size());
-}
-
-// Text: one x row per line; floats in the shortest form that reads back to the same float.
-void emitText(const Volume& v, const Df3Chunk& emit) {
-  std::vector<std::uint8_t> buf;
   buf.reserve(kChunkBytes + 64);
   char num[64];
-  const std::size_t n = v.sampleCount(), nx = std::size_t(v.nx());
-  for (std::size_t i = 0; i < n; ++i) {
-    std::to_chars_result r;
-    if (v.type() == SampleType::Float32)
-      r = std::to_chars(num, num + sizeof num, v.samplesFloat()[i]);
-    else
-      r = std::to_chars(num, num + sizeof num, v.raw(i));
-    buf.insert(buf.end(), num, r.ptr);
-    buf.push_back((i + 1) % nx == 0 ? '\n' : ' ');
+  const std::size_t nx = std::size_t(v.nx());
+  for (std::size_t i = first; i < end; ++i) {
+    if (!text) {
+      big ? putBE(buf, v.raw(i), width) : putLE(buf, v.raw(i), width);
+    } else {
+      const std::to_chars_result r = v.type() == SampleType::Float32
+                                         ? std::to_chars(num, num + sizeof num, v.samplesFloat()[i])
+                                         : std::to_chars(num, num + sizeof num, v.raw(i));
+      buf.insert(buf.end(), num, r.ptr);
+      buf.push_back((i + 1) % nx == 0 ? '\n' : ' ');
+    }
     if (buf.size() >= kChunkBytes) {
       emit(buf.data(), buf.size());
       buf.clear();
@@ -96,31 +113,10 @@ void emitText(const Volume& v, const Df3Chunk& emit) {
 }  // namespace
 
 void encodeDf3Chunks(const Volume& v, const std::string& name, const Df3Chunk& emit) {
-  if (v.sampleCount() == 0) fail(name, "cannot write an empty volume");
-  const Df3Format& f = v.format();
-  std::vector<std::uint8_t> head;
-  if (f.kind == Df3Kind::Stock) {
-    if (f.type == SampleType::Float32) fail(name, "a stock DF3 cannot hold Float samples");
-    putBE(head, std::uint32_t(v.nx()), 2);
-    putBE(head, std::uint32_t(v.ny()), 2);
-    putBE(head, std::uint32_t(v.nz()), 2);
-    emit(head.data(), head.size());
-    emitSamples(v, sampleBytes(f.type), true, emit);
-    return;
-  }
-  if (f.type == SampleType::UInt32) fail(name, "an extended DF3 cannot hold 32-bit integer samples");
-  checkFloats(v, name);
-  const bool text = f.encoding == Df3Encoding::Text;
-  const std::string header = std::string("[Type] ") + sampleTypeName(f.type) + "\n" +
-                             "[Format] " + (text ? "Text" : "Binary") + "\n" +
-                             "[X_size] " + std::to_string(v.nx()) + "\n" +
-                             "[Y_size] " + std::to_string(v.ny()) + "\n" +
-                             "[Z_size] " + std::to_string(v.nz()) + "\n" +
-                             "[Endian] " + (f.endian == Endian::Big ? "Big" : "Little") + "\n" +
-                             "[Cyclic] " + (f.cyclic ? "On" : "Off") + "\n" + "[Data]\n";
-  emit(reinterpret_cast<const std::uint8_t*>(header.data()), header.size());
-  if (text) emitText(v, emit);
-  else emitSamples(v, sampleBytes(f.type), f.endian == Endian::Big, emit);
+  const std::vector<std::uint8_t> head = header(v, name);
+  checkFloats(v, 0, v.sampleCount(), name);
+  emit(head.data(), head.size());
+  emitSamples(v, 0, v.sampleCount(), emit);
 }
 
 std::vector<std::uint8_t> encodeDf3(const Volume& v, const std::string& name) {
@@ -129,16 +125,54 @@ std::vector<std::uint8_t> encodeDf3(const Volume& v, const std::string& name) {
   return out;
 }
 
-void writeDf3File(const std::string& path, const Volume& volume) {
+// ---- Df3Writer ----
+
+struct Df3Writer::Impl {
+  std::string path;
+  const Volume& volume;
+  AtomicFile file;
+  std::size_t written = 0;
+  Impl(const std::string& p, const Volume& v) : path(p), volume(v), file(p) {}
+};
+
+Df3Writer::Df3Writer(const std::string& path, const Volume& volume) {
+  const std::vector<std::uint8_t> head = header(volume, path);  // refuses before creating anything
   try {
-    AtomicFile file(path);  // unnamed until complete: a killed writer leaves nothing
-    encodeDf3Chunks(volume, path, [&](const std::uint8_t* p, std::size_t n) { file.write(p, n); });
-    file.commit();
-  } catch (const Df3Error&) {
-    throw;
+    impl_ = std::make_unique<Impl>(path, volume);
+    impl_->file.write(head.data(), head.size());
   } catch (const std::runtime_error& e) {
     throw Df3Error(e.what());  // already "PATH: problem"
   }
+}
+
+Df3Writer::~Df3Writer() = default;
+
+void Df3Writer::writeSamples(std::size_t end) {
+  Impl& w = *impl_;
+  end = std::min(end, w.volume.sampleCount());
+  if (end <= w.written) return;
+  checkFloats(w.volume, w.written, end, w.path);
+  try {
+    emitSamples(w.volume, w.written, end, [&](const std::uint8_t* p, std::size_t n) { w.file.write(p, n); });
+  } catch (const std::runtime_error& e) {
+    if (dynamic_cast<const Df3Error*>(&e)) throw;
+    throw Df3Error(e.what());
+  }
+  w.written = end;
+}
+
+void Df3Writer::commit() {
+  writeSamples(impl_->volume.sampleCount());
+  try {
+    impl_->file.commit();
+  } catch (const std::runtime_error& e) {
+    throw Df3Error(e.what());
+  }
+}
+
+void writeDf3File(const std::string& path, const Volume& volume) {
+  Df3Writer writer(path, volume);
+  writer.commit();
 }
 
 }  // namespace npr

@@ -258,19 +258,26 @@ void Worker::store_block(const SampleBlock& b, int first, int n) {
   s_.sink.store(id_, b, densities_.data());
 }
 
-// Runs `work(worker)` on `threads` threads, reporting progress on the calling thread; the first
-// exception of any worker stops the others (they check `stop`) and is rethrown.
+// Runs `work(worker, wake)` on `threads` threads while the calling thread runs `tend()` about
+// ten times a second and whenever a worker calls wake(); the first exception of any worker
+// stops the others (they check `stop`) and is rethrown once all have ended.
 template <class Work>
-void run_workers(int threads, std::atomic<bool>& stop, const std::function<void()>& progress, Work work) {
+void run_workers(int threads, std::atomic<bool>& stop, const std::function<void()>& tend, Work work) {
   std::mutex mutex;
-  std::condition_variable finished_cv;
+  std::condition_variable cv;
   int running = threads;
+  bool woken = false;
   std::exception_ptr failure;
+  auto wake = [&] {
+    std::lock_guard<std::mutex> lock(mutex);
+    woken = true;
+    cv.notify_all();
+  };
   std::vector<std::thread> pool;
   for (int w = 0; w < threads; ++w)
     pool.emplace_back([&, w] {
       try {
-        work(w);
+        work(w, wake);
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
         if (!failure) failure = std::current_exception();
@@ -278,15 +285,23 @@ void run_workers(int threads, std::atomic<bool>& stop, const std::function<void(
       }
       std::lock_guard<std::mutex> lock(mutex);
       --running;
-      finished_cv.notify_all();
+      cv.notify_all();
     });
   {
     std::unique_lock<std::mutex> lock(mutex);
     while (running > 0) {
-      finished_cv.wait_for(lock, std::chrono::milliseconds(100));
-      if (progress && running > 0) {
+      cv.wait_for(lock, std::chrono::milliseconds(100), [&] { return woken || running == 0; });
+      woken = false;
+      if (tend && running > 0 && !stop) {
         lock.unlock();
-        progress();
+        try {
+          tend();
+        } catch (...) {
+          lock.lock();
+          if (!failure) failure = std::current_exception();
+          stop = true;
+          continue;
+        }
         lock.lock();
       }
     }
@@ -399,19 +414,31 @@ VoxelizeStats voxelize(const Model& model, const VoxelizeJob& job, VoxelSink& ou
   std::atomic<int> next_block{0};
   std::atomic<std::uint64_t> samples_done{0};
   std::atomic<bool> stop{false};
+  // Blocks are handed out in file order; a z slab of them is final once all its blocks are.
+  const int per_slab = s.blocks[0] * s.blocks[1];
+  std::vector<std::atomic<int>> slab_blocks_done(s.blocks[2]);
+  int slabs_ready = 0;
+  const std::uint64_t plane = std::uint64_t(job.grid.res[0]) * std::uint64_t(job.grid.res[1]);
   const double voxels = double(job.grid.voxel_count());
-  std::function<void()> progress;
-  if (job.progress) progress = [&] { job.progress(double(samples_done.load()) / voxels); };
+  auto tend = [&] {
+    if (job.progress) job.progress(double(samples_done.load()) / voxels);
+    if (!job.samples_ready) return;
+    const int before = slabs_ready;
+    while (slabs_ready < s.blocks[2] && slab_blocks_done[slabs_ready].load() == per_slab) ++slabs_ready;
+    if (slabs_ready > before)
+      job.samples_ready(plane * std::uint64_t(std::min(job.grid.res[2], slabs_ready * kTopBlock)));
+  };
 
   const auto t0 = std::chrono::steady_clock::now();
-  run_workers(threads, stop, progress, [&](int w) {
+  run_workers(threads, stop, tend, [&](int w, const std::function<void()>& wake) {
     Worker& worker = *workers[w];
     for (int n; !stop.load(std::memory_order_relaxed) && (n = next_block.fetch_add(1)) < total;) {
       const SampleBlock b = s.top_block(n);
       worker.sample(b);
+      worker.flush();  // the block's samples are all stored: its slab may be ready
       samples_done.fetch_add(b.count(), std::memory_order_relaxed);
+      if (slab_blocks_done[n / per_slab].fetch_add(1) + 1 == per_slab) wake();
     }
-    if (!stop.load()) worker.flush();
   });
   out.finish();
   if (job.progress) job.progress(1.0);

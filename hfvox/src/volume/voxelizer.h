@@ -36,6 +36,10 @@ struct VoxelizeJob {
   bool dense = false;  // evaluate every sample (no interval culling)
   // Called on the calling thread about ten times a second with the fraction done (0..1).
   std::function<void(double)> progress;
+  // Called on the calling thread, while the workers go on, whenever more of the volume is final:
+  // with n, all samples before file index n (x fastest, then y, then z) are stored and will not
+  // change. So the caller can write the file as it fills (npr::Df3Writer) instead of after.
+  std::function<void(std::uint64_t)> samples_ready;
 };
 
 // What the values were before they were mapped and clamped, and what went wrong.

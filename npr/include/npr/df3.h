@@ -18,6 +18,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -90,6 +91,25 @@ void encodeDf3Chunks(const Volume& volume, const std::string& name, const Df3Chu
 // `path` only when complete: a failure leaves no partial file and any previous `path` intact.
 // Throws Df3Error naming the path.
 void writeDf3File(const std::string& path, const Volume& volume);
+
+// The same, while the volume is being filled: the header at once, then the samples in file order
+// (x fastest, then y, then z) as the caller says they are ready, then commit(). Until commit()
+// nothing is at `path`; a writer destroyed before it (an exception, a kill) leaves nothing.
+// Every call throws Df3Error naming the path (a bad format, a NaN sample, a failed write).
+class Df3Writer {
+ public:
+  Df3Writer(const std::string& path, const Volume& volume);  // the volume must outlive the writer
+  ~Df3Writer();
+  Df3Writer(const Df3Writer&) = delete;
+  Df3Writer& operator=(const Df3Writer&) = delete;
+  // Samples up to (not including) index `end` are final: writes those not yet written.
+  void writeSamples(std::size_t end);
+  void commit();  // writes the rest and puts the file in place
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace npr
 
