@@ -5,5 +5,17 @@ file(GLOB NPR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(npr STATIC ${NPR_SOURCES})
 target_include_directories(npr PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(npr PRIVATE glm::glm)
+target_link_libraries(npr PRIVATE glm::glm PUBLIC ${CMAKE_DL_LIBS})
 target_compile_options(npr PRIVATE -Wall -Wextra)
+
+# Brush images go through OpenImageIO, whose ~260 shared libraries take longer to load than a
+# small render: they live in a module that npr loads on the first brush file
+# (npr/brush_image_file.h), so the patched POV-Ray links no OpenImageIO and scenes without an
+# image brush never load it.
+add_library(npr_images MODULE src/images/coverage_image_reader.cpp)
+target_link_libraries(npr_images PRIVATE OpenImageIO::OpenImageIO)
+target_compile_options(npr_images PRIVATE -Wall -Wextra)
+set_target_properties(npr_images PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set_source_files_properties(src/brush_image_file.cpp PROPERTIES
+  COMPILE_DEFINITIONS "NPR_IMAGES_MODULE_PATH=\"$<TARGET_FILE:npr_images>\"")
+add_dependencies(npr npr_images)

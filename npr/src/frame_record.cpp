@@ -15,7 +15,19 @@ LevelRecord::LevelRecord(const MediaStyle* style, int width, int height)
       levels_(int(style->thresholds.size())),
       merged_(std::size_t(width) * std::size_t(height), 0),
       depths_(std::size_t(width) * std::size_t(height) * std::size_t(levels_),
-              std::numeric_limits<float>::infinity()) {}
+              std::numeric_limits<float>::infinity()) {
+  if (style->strokesNeedBackground()) {
+    background_.assign(std::size_t(width) * std::size_t(height) * 5, 0.0f);
+    backgroundSet_.assign(std::size_t(width) * std::size_t(height), 0);
+  }
+}
+
+void LevelRecord::recordBackground(int x, int y, const float rgbft[5]) {
+  if (backgroundSet_.empty()) return;
+  const std::size_t i = index(x, y);
+  std::copy(rgbft, rgbft + 5, background_.begin() + std::ptrdiff_t(i * 5));
+  backgroundSet_[i] = 1;
+}
 
 void LevelRecord::record(int x, int y, const CrossingResult& found) {
   const std::size_t i = index(x, y);
@@ -42,23 +54,44 @@ std::vector<std::uint8_t> LevelRecord::thresholdLevels() const {
   return out;
 }
 
+// For `colour auto`: the colour behind the media in the rectangle, where the rays recorded it,
+// else the traced pixel (no media in front of it there, so it is what lies behind). Empty when
+// no level of the style needs it.
+std::vector<float> FrameRecord::backgroundIn(const LevelRecord& record, const StrokeStyle& style, int left,
+                                             int top, int w, int h) const {
+  std::vector<float> out;
+  if (!usesBackground(style)) return out;
+  out.resize(std::size_t(w) * std::size_t(h) * 5);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const float* src = record.hasBackground(x + left, y + top)
+                             ? record.background(x + left, y + top)
+                             : &rgbft_[(std::size_t(y + top) * std::size_t(width_) + std::size_t(x + left)) * 5];
+      std::copy(src, src + 5, out.begin() + std::ptrdiff_t((std::size_t(y) * std::size_t(w) + std::size_t(x)) * 5));
+    }
+  return out;
+}
+
 FrameRecord::FrameRecord(int width, int height)
     : width_(width), height_(height), rgbft_(std::size_t(width) * std::size_t(height) * 5, 0.0f) {}
 
+LevelRecord* FrameRecord::recordOf(const MediaStyle* style) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (auto& existing : records_)
+    if (&existing->style() == style) return existing.get();
+  records_.push_back(std::make_unique<LevelRecord>(style, width_, height_));
+  return records_.back().get();
+}
+
 void FrameRecord::record(const MediaStyle* style, int x, int y, const CrossingResult& found) {
   if (x < 0 || y < 0 || x >= width_ || y >= height_ || style == nullptr) return;
-  LevelRecord* r = nullptr;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    for (auto& existing : records_)
-      if (&existing->style() == style) r = existing.get();
-    if (r == nullptr) {
-      records_.push_back(std::make_unique<LevelRecord>(style, width_, height_));
-      r = records_.back().get();
-    }
-  }
   // Each pixel's centre ray is traced by one thread, so pixels need no lock of their own.
-  r->record(x, y, found);
+  recordOf(style)->record(x, y, found);
+}
+
+void FrameRecord::recordBackground(const MediaStyle* style, int x, int y, const float rgbft[5]) {
+  if (x < 0 || y < 0 || x >= width_ || y >= height_ || style == nullptr) return;
+  recordOf(style)->recordBackground(x, y, rgbft);
 }
 
 void FrameRecord::storePixels(int left, int top, int right, int bottom, const float* rgbft) {
@@ -90,12 +123,13 @@ bool FrameRecord::applyPass() {
   struct Pass {
     StrokeStyle style;
     std::vector<std::uint8_t> levels;
+    const LevelRecord* record;
   };
   std::vector<Pass> passes;
   for (const LevelRecord* r : records()) {
     if (r->style().threshold && r->style().threshold->outline)
-      passes.push_back({r->style().outlineStrokeStyle(), r->thresholdLevels()});
-    if (r->style().strokes) passes.push_back({r->style().strokes->style, r->strokeLevels()});
+      passes.push_back({r->style().outlineStrokeStyle(), r->thresholdLevels(), r});
+    if (r->style().strokes) passes.push_back({r->style().strokes->style, r->strokeLevels(), r});
   }
   for (const Pass& pass : passes) {
     any = true;
@@ -142,8 +176,10 @@ bool FrameRecord::applyPass() {
         dst[2] = src[2];
         dst[3] = 1.0f;
       }
-    drawStrokes(strokes, style, RgbaImageView{colour.data(), w, h});
-    drawStrokes(strokes, style, RgbaImageView{coverage.data(), w, h});
+    const std::vector<float> behind = backgroundIn(*pass.record, style, left, top, w, h);
+    const BackgroundView background{behind.empty() ? nullptr : behind.data(), w, h};
+    drawStrokes(strokes, style, RgbaImageView{colour.data(), w, h}, background);
+    drawStrokes(strokes, style, RgbaImageView{coverage.data(), w, h}, background);
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
         float* dst = &rgbft_[(std::size_t(y + top) * std::size_t(width_) + std::size_t(x + left)) * 5];

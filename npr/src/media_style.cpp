@@ -41,7 +41,28 @@ std::string checkEntries(const std::vector<Entry>& entries, const char* block) {
   return "";
 }
 
+// Every band has a colour (its own or `colour auto`) and the smoke settings are usable.
+std::string checkThresholdColours(const ThresholdStyle& style) {
+  bool anyAuto = style.colourAuto;
+  for (std::size_t i = 0; i < style.entries.size(); ++i) {
+    const ThresholdEntry& e = style.entries[i];
+    anyAuto = anyAuto || e.colourAuto;
+    if (!e.colourGiven && !e.colourAuto && !style.colourAuto)
+      return "npr_threshold entry " + std::to_string(i + 1) + ": no colour (give one, or colour auto)";
+  }
+  if (anyAuto)
+    if (auto e = smokeColourError(style.smoke, "npr_threshold")) return *e;
+  return "";
+}
+
 }  // namespace
+
+Rgbft thresholdLevelColour(const ThresholdStyle& style, int level) {
+  const ThresholdEntry& e = style.entries[std::size_t(level - 1)];
+  if (!e.colourAuto && !style.colourAuto) return e.colour;
+  const StrokeColour c = smokeLayerColour(style.smoke, e.threshold);
+  return Rgbft{c.red, c.green, c.blue, c.filter, c.transmit};
+}
 
 std::string MediaStyle::finalize() {
   thresholds.clear();
@@ -55,6 +76,7 @@ std::string MediaStyle::finalize() {
       return "npr_threshold: crossing sampled needs at least 1 sample, not " +
              std::to_string(threshold->crossing.samples);
     for (const auto& entry : threshold->entries) thresholds.push_back(entry.threshold);
+    if (std::string e = checkThresholdColours(*threshold); !e.empty()) return e;
     if (threshold->outline && !(threshold->outline->width > 0))
       return "npr_threshold: outline width " + std::to_string(threshold->outline->width) +
              " must be greater than 0";
@@ -68,7 +90,11 @@ std::string MediaStyle::finalize() {
       if (!(entry.look.width > 0))
         return format("%s entry %d: width %g must be greater than 0", "npr_strokes", int(i + 1),
                       entry.look.width);
-      strokes->style.levels.push_back(entry.look);
+      StrokeLevelStyle look;
+      if (auto err = resolveStrokeLook(entry.look, entry.colourGiven, entry.options, strokes->options,
+                                       strokes->smoke, entry.threshold, int(i + 1), look))
+        return *err;
+      strokes->style.levels.push_back(look);
       thresholds.push_back(entry.threshold);
     }
     if (auto err = strokeStyleError(strokes->style)) return "npr_strokes: " + *err;

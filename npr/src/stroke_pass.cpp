@@ -9,6 +9,7 @@
 #include <glm/vec2.hpp>
 
 #include "stroke_contours.h"
+#include "stroke_jitter.h"
 #include "stroke_keep.h"
 #include "stroke_raster.h"
 
@@ -80,18 +81,26 @@ std::vector<Stroke> extractStrokes(const LevelMapView& levels, const StrokeStyle
   detail::StrokeKeepChooser chooser(style);
   const int n = int(style.levels.size());
   for (int k = 1; k <= n; ++k) {
+    const double jitter = style.levels[std::size_t(k - 1)].jitter;
+    std::uint64_t index = 0;
     for (const auto& piece : detail::levelContourPieces(levels, k, strokeRowSpacing(style, k), style.closeBottom)) {
       Stroke s = bentStroke(piece, k, style);
       s.kept = chooser.keep(k, s.key);
+      if (jitter > 0.0) s = detail::jitteredStroke(s, jitter, style.seed, style.coherent ? s.key : index);
+      ++index;
       strokes.push_back(s);
     }
   }
   return strokes;
 }
 
-void drawStrokes(const std::vector<Stroke>& strokes, const StrokeStyle& style, const RgbaImageView& image) {
+void drawStrokes(const std::vector<Stroke>& strokes, const StrokeStyle& style, const RgbaImageView& image,
+                 const BackgroundView& background) {
   requireStyle(style);
   requireImage(image);
+  if (background.rgbft != nullptr && (background.width != image.width || background.height != image.height))
+    throw std::invalid_argument("drawStrokes: the background is " + sizeText(background.width, background.height) +
+                                " but the image is " + sizeText(image.width, image.height));
   const int n = int(style.levels.size());
   for (const Stroke& s : strokes) {
     if (s.level < 1 || s.level > n)
@@ -104,23 +113,26 @@ void drawStrokes(const std::vector<Stroke>& strokes, const StrokeStyle& style, c
   if (image.width == 0 || image.height == 0) return;
   detail::LevelCoverage coverage(image.width, image.height);
   for (int k = 1; k <= n; ++k) {
+    const StrokeLevelStyle& look = style.levels[std::size_t(k - 1)];
     bool any = false;
     for (const Stroke& s : strokes) {
       if (s.level != k || !s.kept) continue;
-      coverage.add(s);
+      // Ink is drawn at the level's width where the curve's radius is the row spacing.
+      coverage.add(s, look, style.spacing, style.seed);
       any = true;
     }
-    if (any) coverage.compositeInto(image, style.levels[std::size_t(k - 1)].colour);
+    if (any) coverage.compositeInto(image, look.colour, look.colourFromBackground, background);
   }
 }
 
-std::vector<Stroke> applyStrokePass(const LevelMapView& levels, const StrokeStyle& style, const RgbaImageView& image) {
+std::vector<Stroke> applyStrokePass(const LevelMapView& levels, const StrokeStyle& style, const RgbaImageView& image,
+                                    const BackgroundView& background) {
   requireImage(image);
   if (image.width != levels.width || image.height != levels.height)
     throw std::invalid_argument("stroke pass: the image is " + sizeText(image.width, image.height) +
                                 " but the level map is " + sizeText(levels.width, levels.height));
   std::vector<Stroke> strokes = extractStrokes(levels, style);
-  drawStrokes(strokes, style, image);
+  drawStrokes(strokes, style, image, background);
   return strokes;
 }
 

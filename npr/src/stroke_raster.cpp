@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include <glm/geometric.hpp>
-#include <glm/vec2.hpp>
+#include "npr/smoke_colour.h"
+#include "stroke_grain.h"
 
 namespace npr::detail {
 namespace {
@@ -20,9 +20,12 @@ void pixelSpan(double lo, double hi, int n, int& first, int& last) {
   last = int(std::clamp(l, -1.0, double(n - 1)));
 }
 
-glm::dvec2 bezier(const glm::dvec2& p0, const glm::dvec2& c, const glm::dvec2& p1, double t) {
-  const double s = 1.0 - t;
-  return s * s * p0 + 2.0 * s * t * c + t * t * p1;
+double grain(BrushKind kind, double x, double y, std::uint64_t seed) {
+  switch (kind) {
+    case BrushKind::Pencil: return pencilGrain(x, y, seed);
+    case BrushKind::Chalk: return chalkGrain(x, y, seed);
+    default: return 1.0;
+  }
 }
 
 }  // namespace
@@ -35,50 +38,96 @@ double strokeCoverage(double distance, double width) {
 LevelCoverage::LevelCoverage(int width, int height)
     : width_(width), height_(height), coverage_(std::size_t(width) * std::size_t(height), 0.0f) {}
 
-void LevelCoverage::add(const Stroke& stroke) {
-  const glm::dvec2 p0(stroke.start.x, stroke.start.y);
-  const glm::dvec2 c(stroke.control.x, stroke.control.y);
-  const glm::dvec2 p1(stroke.end.x, stroke.end.y);
-  // The control polygon bounds the curve's length; pieces of at most ~1.5 px keep the chord
-  // error of the flattening far below a pixel for the bends strokes have.
-  const double controlLength = glm::length(c - p0) + glm::length(p1 - c);
-  const int pieces = int(std::clamp(std::ceil(controlLength / 1.5), 1.0, 1024.0));
-  glm::dvec2 a = p0;
-  for (int i = 1; i <= pieces; ++i) {
-    const glm::dvec2 b = bezier(p0, c, p1, double(i) / pieces);
-    addSegment(a.x, a.y, b.x, b.y, stroke.width);
-    a = b;
+void LevelCoverage::add(const Stroke& stroke, const StrokeLevelStyle& look, double inkRadius, std::uint64_t seed) {
+  const std::vector<PathVertex> path = strokePath(stroke, look, inkRadius);
+  if (look.brush.kind == BrushKind::Image && look.brush.image) {
+    addDabs(path, stroke.width, look.brush);
+    return;
   }
+  for (std::size_t i = 1; i < path.size(); ++i) addSegment(path[i - 1], path[i], look.brush.kind, seed);
 }
 
-void LevelCoverage::addSegment(double ax, double ay, double bx, double by, double width) {
-  const double r = coverageRadius(width);
+void LevelCoverage::raise(int x, int y, float cov) {
+  const std::size_t i = std::size_t(y) * std::size_t(width_) + std::size_t(x);
+  if (cov <= coverage_[i]) return;
+  if (coverage_[i] == 0.0f) touched_.push_back(i);
+  coverage_[i] = cov;
+}
+
+void LevelCoverage::addSegment(const PathVertex& a, const PathVertex& b, BrushKind kind, std::uint64_t seed) {
+  const double r = coverageRadius(std::max(a.width, b.width));
   int x0, x1, y0, y1;
-  pixelSpan(std::min(ax, bx) - r, std::max(ax, bx) + r, width_, x0, x1);
-  pixelSpan(std::min(ay, by) - r, std::max(ay, by) + r, height_, y0, y1);
-  const glm::dvec2 a(ax, ay);
-  const glm::dvec2 ab = glm::dvec2(bx, by) - a;
-  const double abLength2 = glm::dot(ab, ab);
+  pixelSpan(std::min(a.x, b.x) - r, std::max(a.x, b.x) + r, width_, x0, x1);
+  pixelSpan(std::min(a.y, b.y) - r, std::max(a.y, b.y) + r, height_, y0, y1);
+  const double abx = b.x - a.x, aby = b.y - a.y;
+  const double abLength2 = abx * abx + aby * aby;
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
-      const glm::dvec2 ap = glm::dvec2(x + 0.5, y + 0.5) - a;
-      const double t = abLength2 > 0.0 ? std::clamp(glm::dot(ap, ab) / abLength2, 0.0, 1.0) : 0.0;
-      const float cov = float(strokeCoverage(glm::length(ap - t * ab), width));
-      const std::size_t i = std::size_t(y) * std::size_t(width_) + std::size_t(x);
-      if (cov <= coverage_[i]) continue;
-      if (coverage_[i] == 0.0f) touched_.push_back(i);
-      coverage_[i] = cov;
+      const double apx = x + 0.5 - a.x, apy = y + 0.5 - a.y;
+      const double t = abLength2 > 0.0 ? std::clamp((apx * abx + apy * aby) / abLength2, 0.0, 1.0) : 0.0;
+      const double width = a.width + t * (b.width - a.width);
+      const double dx = apx - t * abx, dy = apy - t * aby;
+      double cov = strokeCoverage(std::sqrt(dx * dx + dy * dy), width);
+      if (cov <= 0.0) continue;
+      cov *= grain(kind, x + 0.5, y + 0.5, seed);
+      raise(x, y, float(cov));
     }
   }
 }
 
-void LevelCoverage::compositeInto(const RgbaImageView& image, const StrokeColour& colour) {
-  const float opaque = 1.0f - colour.filter - colour.transmit;
-  const float rgb[3] = {colour.red, colour.green, colour.blue};
+// Dabs every brush.spacing * nominalWidth pixels of arc length from the start, each centred on
+// the centre line, its x axis along the line's direction there, its height the local width.
+void LevelCoverage::addDabs(const std::vector<PathVertex>& path, double nominalWidth, const StrokeBrush& brush) {
+  const double step = std::max(brush.spacing * nominalWidth, 0.25);
+  const double length = path.back().along;
+  std::size_t i = 1;
+  for (double s = 0.0; s <= length + 1e-9; s += step) {
+    while (i + 1 < path.size() && path[i].along < s) ++i;
+    const PathVertex& a = path[i - 1];
+    const PathVertex& b = path[i];
+    const double piece = b.along - a.along;
+    const double f = piece > 0.0 ? std::clamp((s - a.along) / piece, 0.0, 1.0) : 0.0;
+    const double dx = b.x - a.x, dy = b.y - a.y, d = std::hypot(dx, dy);
+    if (d == 0.0) continue;
+    addDab(a.x + f * dx, a.y + f * dy, dx / d, dy / d, a.width + f * (b.width - a.width), *brush.image);
+  }
+}
+
+void LevelCoverage::addDab(double cx, double cy, double tx, double ty, double width, const BrushImage& image) {
+  // A dab thinner than a pixel is drawn one pixel high with its coverage scaled by its width,
+  // as strokeCoverage does for thin lines.
+  const double drawn = std::max(width, 1.0);
+  const double weight = std::min(width, 1.0);
+  if (weight <= 0.0) return;
+  const double texel = drawn / image.height();  // pixels per texel
+  const double hx = 0.5 * image.width() * texel, hy = 0.5 * drawn;
+  const double ex = std::abs(tx) * hx + std::abs(ty) * hy, ey = std::abs(ty) * hx + std::abs(tx) * hy;
+  int x0, x1, y0, y1;
+  pixelSpan(cx - ex, cx + ex, width_, x0, x1);
+  pixelSpan(cy - ey, cy + ey, height_, y0, y1);
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      const double px = x + 0.5 - cx, py = y + 0.5 - cy;
+      const double along = px * tx + py * ty, across = -px * ty + py * tx;
+      const double u = along / texel + 0.5 * image.width(), v = across / texel + 0.5 * image.height();
+      const double cov = weight * image.sample(u, v, 1.0 / texel);
+      if (cov > 0.0) raise(x, y, float(cov));
+    }
+}
+
+void LevelCoverage::compositeInto(const RgbaImageView& image, const StrokeColour& level, bool fromBackground,
+                                  const BackgroundView& background) {
   for (std::size_t i : touched_) {
     const float c = coverage_[i];
     coverage_[i] = 0.0f;
     float* px = image.pixels + 4 * i;
+    StrokeColour colour = level;
+    if (fromBackground) {
+      const float own[5] = {px[0], px[1], px[2], 0.0f, 1.0f - px[3]};
+      colour = layerOver(level, background.rgbft != nullptr ? background.rgbft + 5 * i : own);
+    }
+    const float opaque = 1.0f - colour.filter - colour.transmit;
+    const float rgb[3] = {colour.red, colour.green, colour.blue};
     // Premultiplied: the background shows through by 1 - c + c * (filter * rgb + transmit)
     // per channel and the stroke adds c * (1 - filter - transmit) * rgb (POV-Ray's rule).
     const float alpha = px[3];

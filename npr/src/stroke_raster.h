@@ -2,11 +2,13 @@
 // Anti-aliased drawing of strokes: coverage of a thick curve per pixel, composited once per
 // level so that overlapping strokes of one level (at their joints) are not blended twice.
 
+#include <cstdint>
 #include <vector>
 
 #include "npr/stroke.h"
 #include "npr/stroke_images.h"
 #include "npr/stroke_style.h"
+#include "stroke_path.h"
 
 namespace npr::detail {
 
@@ -19,15 +21,23 @@ class LevelCoverage {
  public:
   LevelCoverage(int width, int height);
 
-  // Flattens the stroke's Bezier into short segments and raises each pixel near them to the
-  // stroke's coverage there (max over everything added since the last composite).
-  void add(const Stroke& stroke);
+  // Raises each pixel near the stroke to the stroke's coverage there (max over everything
+  // added since the last composite), drawn with the level's brush: the flattened centre line
+  // (stroke_path.h) as segments whose width varies linearly along each, times the paper grain
+  // for pencil and chalk; for an image brush, dabs along it. inkRadius: see inkWidthFactor.
+  void add(const Stroke& stroke, const StrokeLevelStyle& look, double inkRadius, std::uint64_t seed);
 
-  // Blends the colour over the image by the accumulated coverage, then clears it.
-  void compositeInto(const RgbaImageView& image, const StrokeColour& colour);
+  // Blends the colour over the image by the accumulated coverage, then clears it. With
+  // fromBackground (`colour auto`) each pixel's colour is `colour` laid over the background's
+  // pixel (over the image's own pixel where there is no background view).
+  void compositeInto(const RgbaImageView& image, const StrokeColour& colour, bool fromBackground,
+                     const BackgroundView& background);
 
  private:
-  void addSegment(double ax, double ay, double bx, double by, double width);
+  void raise(int x, int y, float coverage);
+  void addSegment(const PathVertex& a, const PathVertex& b, BrushKind kind, std::uint64_t seed);
+  void addDabs(const std::vector<PathVertex>& path, double nominalWidth, const StrokeBrush& brush);
+  void addDab(double cx, double cy, double tx, double ty, double width, const BrushImage& image);
 
   int width_;
   int height_;

@@ -9,6 +9,10 @@ namespace {
 
 // A generous bound: wider strokes than this are a typo, and they would cost width^2 per point.
 constexpr double kMaxStrokeWidth = 256.0;
+// A generous bound on the hand's shake: more moves strokes off their contour altogether.
+constexpr double kMaxJitter = 64.0;
+// Dabs further apart than this many widths no longer make a line.
+constexpr double kMaxBrushSpacing = 4.0;
 
 std::string levelName(std::size_t i) { return "npr_strokes entry " + std::to_string(i + 1); }
 
@@ -20,6 +24,25 @@ std::string str(T v) {
 }
 
 }  // namespace
+
+std::optional<std::string> strokeLookError(const StrokeLevelStyle& l) {
+  if (!std::isfinite(l.taper) || l.taper < 0.0 || l.taper > 1.0)
+    return "taper " + str(l.taper) + " must be in [0, 1]";
+  if (!std::isfinite(l.jitter) || l.jitter < 0.0 || l.jitter > kMaxJitter)
+    return "jitter " + str(l.jitter) + " must be >= 0 and at most " + str(kMaxJitter) + " pixels";
+  const StrokeBrush& b = l.brush;
+  if (b.kind == BrushKind::Image && !b.image) return "brush \"" + b.name + "\" has no image";
+  if (!std::isfinite(b.spacing) || b.spacing <= 0.0 || b.spacing > kMaxBrushSpacing)
+    return "brush spacing " + str(b.spacing) + " must be > 0 and at most " + str(kMaxBrushSpacing) +
+           " (a share of the width)";
+  return std::nullopt;
+}
+
+bool usesBackground(const StrokeStyle& style) {
+  for (const StrokeLevelStyle& l : style.levels)
+    if (l.colourFromBackground) return true;
+  return false;
+}
 
 std::optional<std::string> strokeStyleError(const StrokeStyle& style) {
   if (style.levels.empty()) return "npr_strokes needs at least one [threshold colour width] entry";
@@ -38,6 +61,7 @@ std::optional<std::string> strokeStyleError(const StrokeStyle& style) {
       return levelName(i) + ": transmit " + str(c.transmit) + " must be in [0, 1]";
     if (c.filter + c.transmit > 1.0f)
       return levelName(i) + ": filter + transmit = " + str(c.filter + c.transmit) + " must be at most 1";
+    if (auto error = strokeLookError(l)) return levelName(i) + ": " + *error;
   }
   if (!std::isfinite(style.spacing) || style.spacing < 1.0 || style.spacing > 1e6)
     return "npr_strokes spacing " + str(style.spacing) + " must be at least 1 (image rows)";

@@ -36,6 +36,11 @@ class LevelRecord {
   std::vector<std::uint8_t> strokeLevels() const;
   // The level map of npr_threshold levels (0 = none).
   std::vector<std::uint8_t> thresholdLevels() const;
+  // `colour auto`: the colour behind the media at a pixel (POV-Ray's rgbft), kept only for
+  // styles whose strokes need it; a pixel recorded twice keeps the last (the nearer container).
+  void recordBackground(int x, int y, const float rgbft[5]);
+  bool hasBackground(int x, int y) const { return !backgroundSet_.empty() && backgroundSet_[index(x, y)] != 0; }
+  const float* background(int x, int y) const { return &background_[index(x, y) * 5]; }
 
  private:
   std::size_t index(int x, int y) const { return std::size_t(y) * std::size_t(width_) + std::size_t(x); }
@@ -43,6 +48,8 @@ class LevelRecord {
   int width_, height_, levels_;
   std::vector<std::uint8_t> merged_;
   std::vector<float> depths_;  // levels_ per pixel
+  std::vector<float> background_;            // 5 per pixel, only when the style needs it
+  std::vector<std::uint8_t> backgroundSet_;  // 1 where background_ was recorded
 };
 
 class FrameRecord {
@@ -53,6 +60,8 @@ class FrameRecord {
 
   // Thread-safe. Pixels outside the frame are ignored.
   void record(const MediaStyle* style, int x, int y, const CrossingResult& found);
+  // Thread-safe: the colour behind a media of a style whose strokes have `colour auto`.
+  void recordBackground(const MediaStyle* style, int x, int y, const float rgbft[5]);
 
   // Thread-safe: a traced block of pixels, POV-Ray's RGBFT floats, 5 per pixel, rows left..right
   // from top to bottom (inclusive bounds).
@@ -72,6 +81,9 @@ class FrameRecord {
  private:
   int width_, height_;
   mutable std::mutex mutex_;
+  LevelRecord* recordOf(const MediaStyle* style);
+  std::vector<float> backgroundIn(const LevelRecord& record, const StrokeStyle& style, int left, int top, int w,
+                                  int h) const;
   std::vector<std::unique_ptr<LevelRecord>> records_;
   std::vector<float> rgbft_;
   int changedTop_ = -1, changedBottom_ = -1;

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "npr/smoke_colour.h"
+#include "npr/stroke_options.h"
 #include "npr/stroke_style.h"
 #include "npr/threshold_crossings.h"
 
@@ -31,6 +33,8 @@ Rgbft compositeOver(const Rgbft& level, const Rgbft& behind);
 struct ThresholdEntry {
   double threshold = 0;
   Rgbft colour;
+  bool colourAuto = false;   // [T colour auto]
+  bool colourGiven = true;   // false: [T] alone, for a block with `colour auto`
 };
 
 // An outline drawn where the cartoon level changes (npr_threshold's `outline C width W`): the
@@ -46,17 +50,27 @@ struct ThresholdStyle {
   std::vector<ThresholdEntry> entries;  // strictly increasing thresholds
   CrossingOptions crossing;             // exact (default) or sampled N
   std::optional<ThresholdOutline> outline;
+  bool colourAuto = false;  // `colour auto`: every band is the smoke's layer over what is behind
+  SmokeColour smoke;        // smoke_colour, opacity_scale
 };
+
+// The colour band `level` (1-based) lays over what is behind it: its entry's colour, or with
+// `colour auto` the smoke's layer at the entry's threshold (npr::smokeLayerColour).
+Rgbft thresholdLevelColour(const ThresholdStyle& style, int level);
 
 struct StrokeEntry {
   double threshold = 0;
-  StrokeLevelStyle look;  // colour and width of level k's strokes
+  StrokeLevelStyle look;     // colour and width of level k's strokes
+  bool colourGiven = true;   // false: no colour in the entry (the block has `colour auto`)
+  StrokeOptions options;     // the entry's own taper, jitter, brush, colour auto
 };
 
 // npr_strokes { [T1 colour1 width w1] ... spacing S keep K seed N }
 struct StrokeMediaStyle {
   std::vector<StrokeEntry> entries;  // strictly increasing thresholds
   StrokeStyle style;                 // spacing, keep, seed, ...; levels filled by finalize()
+  StrokeOptions options;             // the block's taper, jitter, brush, colour auto
+  SmokeColour smoke;                 // smoke_colour, opacity_scale
 };
 
 struct MediaStyle {
@@ -80,6 +94,9 @@ struct MediaStyle {
   // The npr_threshold level for a merged level reached (0 = none).
   int thresholdLevel(int mergedLevel) const { return thresholdLevelOf.at(mergedLevel); }
   int strokeLevel(int mergedLevel) const { return strokeLevelOf.at(mergedLevel); }
+
+  // Some stroke level has `colour auto`: centre rays record the colour behind the media.
+  bool strokesNeedBackground() const { return strokes.has_value() && usesBackground(strokes->style); }
 
   // The frame pass has work: strokes, or an outline of the cartoon levels.
   bool needsFramePass() const { return strokes.has_value() || (threshold && threshold->outline); }

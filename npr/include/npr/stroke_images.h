@@ -1,5 +1,5 @@
 #pragma once
-// The two images the stroke pass works on, as views of memory the caller owns (POV-Ray's
+// The images the stroke pass works on, as views of memory the caller owns (POV-Ray's
 // frame buffers). Both are row-major, top row first, no padding between rows.
 
 #include <cstdint>
@@ -19,6 +19,15 @@ struct LevelMapView {
 // what it holds; pixels outside the image are never touched.
 struct RgbaImageView {
   float* pixels = nullptr;  // width * height * 4 floats
+  int width = 0;
+  int height = 0;
+};
+
+// For `colour auto`: per pixel the colour of what the pixel's ray sees behind the smoke, as
+// POV-Ray's rgbft (5 floats: r, g, b, filter, transmit), the same size as the image drawn into.
+// Empty (rgbft null): the image's own pixels stand for it.
+struct BackgroundView {
+  const float* rgbft = nullptr;  // width * height * 5 floats
   int width = 0;
   int height = 0;
 };

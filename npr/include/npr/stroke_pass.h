@@ -24,17 +24,19 @@
 
 namespace npr {
 
-// All strokes of the map, level by level from the outermost, each with its keep choice.
+// All strokes of the map, level by level from the outermost, each with its keep choice and,
+// for a level with jitter, its shaken points.
 std::vector<Stroke> extractStrokes(const LevelMapView& levels, const StrokeStyle& style);
 
 // Draws the kept strokes into the image: per level, coverage = max over the level's strokes
-// (so joints are not darkened twice), then composited with the level's colour; deeper levels
+// (so joints are not darkened twice), drawn with the level's taper and brush, then composited
+// with the level's colour (`colour auto`: laid over `background` pixel by pixel); deeper levels
 // go on top. Cost is proportional to the strokes' area (length x width).
 void drawStrokes(const std::vector<Stroke>& strokes, const StrokeStyle& style,
-                 const RgbaImageView& image);
+                 const RgbaImageView& image, const BackgroundView& background = {});
 
 // extractStrokes then drawStrokes; returns the strokes for whoever wants the geometry.
 std::vector<Stroke> applyStrokePass(const LevelMapView& levels, const StrokeStyle& style,
-                                    const RgbaImageView& image);
+                                    const RgbaImageView& image, const BackgroundView& background = {});
 
 }  // namespace npr

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "npr/stroke_brush.h"
+
 namespace npr {
 
 // A stroke colour in POV-Ray's terms: rgb plus filter and transmit (0 = opaque).
@@ -26,6 +28,17 @@ struct StrokeColour {
 struct StrokeLevelStyle {
   StrokeColour colour;
   float width = 1.0f;  // in pixels, may be fractional; full-coverage core is width - 1 wide
+
+  // `taper T`, 0..1: the width rises linearly from 0 over the first T/2 of the stroke's length
+  // and falls back to 0 over the last T/2 (T = 1: a spindle, 0: constant width).
+  double taper = 0.0;
+  // `jitter J`, pixels >= 0: the stroke's three Bezier points each move by a random vector of
+  // length <= J, so every point of the curve moves by at most J (a hand's shake).
+  double jitter = 0.0;
+  StrokeBrush brush;
+  // `colour auto`: `colour` is the smoke's layer (npr/smoke_colour.h), laid over the colour
+  // behind the smoke at each pixel before it is drawn.
+  bool colourFromBackground = false;
 };
 
 struct StrokeStyle {
@@ -45,10 +58,11 @@ struct StrokeStyle {
 
   std::uint32_t seed = 1;
 
-  // true: each stroke's keep/drop choice is a hash of (seed, level, the stroke's place on
-  // the contour), so a stroke whose contour is still there in the next frame of a camera move
-  // is still kept. false: one random stream seeded by `seed` drawn in stroke order, as the
-  // thesis did: any change in the number of strokes reshuffles every later choice (flicker).
+  // true: each stroke's keep/drop choice and its jitter are hashes of (seed, level, the
+  // stroke's place on the contour), so a stroke whose contour is still there in the next frame
+  // of a camera move is still kept and shakes the same way. false: one random stream seeded by
+  // `seed` drawn in stroke order, as the thesis did (and the jitter hashed from the stroke's
+  // index): any change in the number of strokes reshuffles every later choice (flicker).
   bool coherent = true;
 
   // How far a stroke bows outward: the Bezier control point sits bend * chord length off the
@@ -60,6 +74,12 @@ struct StrokeStyle {
   // closeBottom false only top lines are drawn, as in the thesis's rising steam.
   bool closeBottom = true;
 };
+
+// The first thing wrong with one level's taper, jitter or brush, naming the keyword and value.
+std::optional<std::string> strokeLookError(const StrokeLevelStyle& look);
+
+// Some level has `colour auto`: the pass needs the colour behind the smoke at each pixel.
+bool usesBackground(const StrokeStyle& style);
 
 // The first thing wrong with a style, naming the field and the value, or nothing when it is
 // usable. The pass itself throws std::invalid_argument with this message.

@@ -189,6 +189,12 @@ static inline bool Npr_AnyNprMedia(const MediaVector& medias)
 	return false;
 }
 
+static void Npr_RecordBackground(TraceThreadData& td, const npr::MediaStyle& style, const Colour& behind)
+{
+	const float rgbft[5] = {behind.red(), behind.green(), behind.blue(), behind.filter(), behind.transm()};
+	td.Npr_Frame->recordBackground(&style, td.Npr_PixelX, td.Npr_PixelY, rgbft);
+}
+
 // The npr media of `medias` along the ray's segment [0, isect.Depth]: each composites the
 // colour of the deepest level its ray reaches over `colour` (what lies behind), and a pixel's
 // centre ray records its levels when the frame has a stroke pass. Shadow rays pass npr media
@@ -208,13 +214,16 @@ static void Npr_ComputeMedia(const MediaVector& medias, const Ray& ray, const In
 		// The centre ray of a pixel leaves its levels for the frame pass (strokes).
 		if(found.level > 0 && td->Npr_RecordPixel && td->Npr_Frame != NULL)
 			td->Npr_Frame->record(&style, td->Npr_PixelX, td->Npr_PixelY, found);
+		// ... and, for strokes of `colour auto`, the colour behind the media (no extra ray).
+		if(td->Npr_RecordPixel && td->Npr_Frame != NULL && style.strokesNeedBackground())
+			Npr_RecordBackground(*td, style, colour);
 		const int level = style.threshold ? style.thresholdLevel(found.level) : 0;
 		if(level > 0)
 		{
 			npr::Rgbft behind;
 			behind.red = colour.red(); behind.green = colour.green(); behind.blue = colour.blue();
 			behind.filter = colour.filter(); behind.transmit = colour.transm();
-			const npr::Rgbft out = npr::compositeOver(style.threshold->entries[level - 1].colour, behind);
+			const npr::Rgbft out = npr::compositeOver(npr::thresholdLevelColour(*style.threshold, level), behind);
 			colour = Colour(out.red, out.green, out.blue, out.filter, out.transmit);
 		}
 	}

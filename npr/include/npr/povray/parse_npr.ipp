@@ -9,10 +9,21 @@
 //     crossing exact               (default) every level found, depths to 1e-7 of the segment
 //     crossing sampled N           N evenly spaced samples per segment (the thesis's search)
 //     outline C width W            a line of colour C, W pixels wide, where the level changes
+//     colour auto                  every band: the smoke's colour over what is behind it,
+//     smoke_colour C               with opacity 1 - exp(-A T) (C default white,
+//     opacity_scale A              A default 3); [T colour auto] for one band, [T] with the block's
 //   }
 //
 //   npr_strokes {
-//     [T colour width W] ...       thresholds strictly increasing, widths in pixels (> 0)
+//     [T colour width W options] ... thresholds strictly increasing, widths in pixels (> 0);
+//                                  colour: a colour, `colour auto`, or none with the block's
+//     taper T                      0..1: share of each stroke's length spent growing or shrinking
+//     jitter J                     pixels >= 0: the strokes shake by at most J
+//     brush pencil|ink|chalk|plain a built-in brush
+//     brush "file" [spacing S]     an image brush (OpenImageIO), a dab every S widths (0.25)
+//     colour auto, smoke_colour C, opacity_scale A   as in npr_threshold, for every level
+//                                  (taper, jitter, brush and colour auto also inside an entry:
+//                                  the entry's own win)
 //     spacing S                    image rows between contour points on the outermost level (6)
 //     keep K                       fraction of strokes kept on each deeper level, 0..1 (0.6)
 //     seed N                       random choices of `keep` (1)
@@ -34,6 +45,7 @@
 #include <memory>
 #include <string>
 
+#include "npr/brush_image_file.h"
 #include "npr/media_style.h"
 #include "npr/df3.h"
 #include "npr/volume_series.h"
@@ -55,6 +67,132 @@ npr::Rgbft Parser::Npr_ParseColour()
 	out.red = c.red(); out.green = c.green(); out.blue = c.blue();
 	out.filter = c.filter(); out.transmit = c.transm();
 	return out;
+}
+
+enum NprEntryColour { NPR_COLOUR_GIVEN, NPR_COLOUR_AUTO, NPR_COLOUR_NONE };
+
+// The current token is `colour`: consumes `auto` when it follows, else leaves the next token.
+static bool Npr_ColourAutoFollows(Parser& p)
+{
+	p.Get_Token();
+	if(p.Npr_TokenIs("auto"))
+		return true;
+	p.Unget_Token();
+	return false;
+}
+
+// The colour of an entry after its threshold: a colour, `colour auto`, or none (the next token
+// is `width` or `]`).
+static NprEntryColour Npr_ParseEntryColour(Parser& p, npr::Rgbft& colour)
+{
+	p.Get_Token();
+	if(p.Token.Token_Id == COLOUR_TOKEN && Npr_ColourAutoFollows(p))
+		return NPR_COLOUR_AUTO;
+	if(p.Token.Token_Id != COLOUR_TOKEN)
+	{
+		const bool none = p.Npr_TokenIs("width") || p.Token.Token_Id == RIGHT_SQUARE_TOKEN;
+		p.Unget_Token();
+		if(none)
+			return NPR_COLOUR_NONE;
+	}
+	colour = p.Npr_ParseColour();
+	return NPR_COLOUR_GIVEN;
+}
+
+static npr::StrokeColour Npr_StrokeColour(const npr::Rgbft& c)
+{
+	return npr::StrokeColour{c.red, c.green, c.blue, c.filter, c.transmit};
+}
+
+// `colour auto`, `smoke_colour C` or `opacity_scale A` (the current token): true when it was
+// one of them, its values read and checked.
+static bool Npr_ParseSmokeOption(Parser& p, bool& colourAuto, npr::SmokeColour& smoke, const char *block)
+{
+	if(p.Token.Token_Id == COLOUR_TOKEN)
+	{
+		if(!Npr_ColourAutoFollows(p))
+			p.Error("%s: expected 'auto' after 'colour' in the block (colour auto)", block);
+		colourAuto = true;
+	}
+	else if(p.Npr_TokenIs("smoke_colour") || p.Npr_TokenIs("smoke_color"))
+		smoke.colour = Npr_StrokeColour(p.Npr_ParseColour());
+	else if(p.Npr_TokenIs("opacity_scale"))
+		smoke.opacityScale = p.Parse_Float();
+	else
+		return false;
+	if(std::optional<std::string> e = npr::smokeColourError(smoke, block))
+		p.Error("%s", e->c_str());
+	return true;
+}
+
+// A brush image from a file on the library path, read once here at parse time.
+static std::shared_ptr<const npr::BrushImage> Npr_ReadBrush(Parser& p, const std::string& name, const char *where)
+{
+	UCS2String found;
+	IStream *file = Locate_File(&p, p.sceneData, ASCIItoUCS2String(name.c_str()), POV_File_Image_PNG, found, false);
+	if(file == NULL)
+		p.Error("%s: brush \"%s\": cannot find the file", where, name.c_str());
+	delete file;
+	try
+	{
+		return std::make_shared<const npr::BrushImage>(npr::readBrushImage(UCS2toASCIIString(found)));
+	}
+	catch(const npr::BrushImageError& e)
+	{
+		p.Error("%s: brush %s", where, e.what());
+	}
+	return std::shared_ptr<const npr::BrushImage>();
+}
+
+// After `brush`: pencil | ink | chalk | plain | "file" [spacing S].
+static npr::StrokeBrush Npr_ParseBrush(Parser& p, const char *where)
+{
+	npr::StrokeBrush brush;
+	p.Get_Token();
+	const npr::BrushKind builtIn[] = {npr::BrushKind::Plain, npr::BrushKind::Pencil, npr::BrushKind::Ink, npr::BrushKind::Chalk};
+	bool found = false;
+	for(npr::BrushKind kind : builtIn)
+		if(p.Npr_TokenIs(npr::brushKindName(kind)))
+		{
+			brush.kind = kind;
+			found = true;
+		}
+	if(!found)
+	{
+		p.Unget_Token();
+		char *name = p.Parse_C_String(true);
+		brush.name = name;
+		POV_FREE(name);
+		brush.kind = npr::BrushKind::Image;
+		brush.image = Npr_ReadBrush(p, brush.name, where);
+	}
+	p.Get_Token();
+	if(!p.Npr_TokenIs("spacing"))
+	{
+		p.Unget_Token();
+		return brush;
+	}
+	if(brush.kind != npr::BrushKind::Image)
+		p.Error("%s: brush %s takes no spacing (only an image brush is laid down in dabs)", where, npr::brushKindName(brush.kind));
+	brush.spacing = p.Parse_Float();
+	return brush;
+}
+
+// `taper T`, `jitter J` or `brush B` (the current token): true when it was one of them, its
+// values read and checked.
+static bool Npr_ParseStrokeOption(Parser& p, npr::StrokeOptions& options, const char *where)
+{
+	if(p.Npr_TokenIs("taper"))
+		options.taper = p.Parse_Float();
+	else if(p.Npr_TokenIs("jitter"))
+		options.jitter = p.Parse_Float();
+	else if(p.Npr_TokenIs("brush"))
+		options.brush = Npr_ParseBrush(p, where);
+	else
+		return false;
+	if(std::optional<std::string> e = npr::strokeOptionsError(options))
+		p.Error("%s: %s", where, e->c_str());
+	return true;
 }
 
 // Media keeps an immutable style; each block parses into a copy and finalize() checks it.
@@ -79,7 +217,9 @@ void Parser::Parse_Npr_Threshold(Media *media)
 			npr::ThresholdEntry entry;
 			entry.threshold = Parse_Float();
 			Parse_Comma();
-			entry.colour = Npr_ParseColour();
+			const NprEntryColour colour = Npr_ParseEntryColour(*this, entry.colour);
+			entry.colourAuto = colour == NPR_COLOUR_AUTO;
+			entry.colourGiven = colour == NPR_COLOUR_GIVEN;
 			GET(RIGHT_SQUARE_TOKEN);
 			threshold.entries.push_back(entry);
 		}
@@ -112,6 +252,8 @@ void Parser::Parse_Npr_Threshold(Media *media)
 				outline.width = (float)Parse_Float();
 				threshold.outline = outline;
 			}
+			else if(Npr_ParseSmokeOption(*this, threshold.colourAuto, threshold.smoke, "npr_threshold"))
+				{}
 			else
 			{
 				UNGET
@@ -138,15 +280,21 @@ void Parser::Parse_Npr_Strokes(Media *media)
 		CASE(LEFT_SQUARE_TOKEN)
 		{
 			npr::StrokeEntry entry;
+			const std::string where = "npr_strokes entry " + std::to_string(strokes.entries.size() + 1);
 			entry.threshold = Parse_Float();
 			Parse_Comma();
-			const npr::Rgbft c = Npr_ParseColour();
-			entry.look.colour.red = c.red; entry.look.colour.green = c.green; entry.look.colour.blue = c.blue;
-			entry.look.colour.filter = c.filter; entry.look.colour.transmit = c.transmit;
+			npr::Rgbft c;
+			const NprEntryColour colour = Npr_ParseEntryColour(*this, c);
+			entry.look.colour = Npr_StrokeColour(c);
+			entry.colourGiven = colour == NPR_COLOUR_GIVEN;
+			entry.options.colourAuto = colour == NPR_COLOUR_AUTO;
 			Get_Token();
 			if(!Npr_TokenIs("width"))
-				Error("npr_strokes entry %d: expected 'width W' after the colour", (int)strokes.entries.size() + 1);
+				Error("%s: expected 'width W' after the colour", where.c_str());
 			entry.look.width = (float)Parse_Float();
+			for(Get_Token(); Npr_ParseStrokeOption(*this, entry.options, where.c_str()); Get_Token())
+				{}
+			Unget_Token();
 			GET(RIGHT_SQUARE_TOKEN);
 			strokes.entries.push_back(entry);
 		}
@@ -170,6 +318,10 @@ void Parser::Parse_Npr_Strokes(Media *media)
 				strokes.style.bend = Parse_Float();
 			else if(Npr_TokenIs("close_bottom"))
 				strokes.style.closeBottom = Parse_Float() != 0.0;
+			else if(Npr_ParseStrokeOption(*this, strokes.options, "npr_strokes"))
+				{}
+			else if(Npr_ParseSmokeOption(*this, strokes.options.colourAuto, strokes.smoke, "npr_strokes"))
+				{}
 			else
 			{
 				UNGET
