@@ -216,6 +216,25 @@ if(HFNPR_TEST_POVRAY)
     --message "strokes_without_entries.pov' line" --message "npr_strokes needs at least one [threshold colour] entry")
   bad_scene(WithNprThresholdWithoutEntries threshold_without_entries.pov
     --message "threshold_without_entries.pov' line" --message "Parse Error: npr_threshold needs at")
+  # npr_strokes looks and colour auto (issue 16)
+  bad_scene(WithAMissingBrushFile brush_missing.pov
+    --message "brush_missing.pov' line" --message "npr_strokes: brush \"no_such_brush.png\": cannot find the file")
+  bad_scene(WithABrushFileThatIsNotAnImage brush_not_an_image.pov --make png_garbage not_an_image.png
+    --message "npr_strokes entry 1: brush \"not_an_image.png\" is not an image OpenImageIO can read")
+  bad_scene(WithABrushImageOf65535Squared brush_not_an_image.pov --make png_65535_squared not_an_image.png
+    --message "is 65535 x 65535 pixels; a brush image may be at most 4096 on each side")
+  bad_scene(WithABrushSpacingOnABuiltInBrush brush_spacing_on_pencil.pov
+    --message "npr_strokes: brush pencil takes no spacing")
+  bad_scene(WithTaperAboveOne taper_above_one.pov
+    --message "taper_above_one.pov' line" --message "npr_strokes: taper 1.5 must be in [0, 1]")
+  bad_scene(WithANegativeJitter negative_jitter.pov
+    --message "npr_strokes entry 2: jitter -1 must be >= 0")
+  bad_scene(WithOpacityScaleZero opacity_scale_zero.pov
+    --message "npr_strokes: opacity_scale 0 must be > 0")
+  bad_scene(WithANegativeOpacityScaleInNprThreshold threshold_opacity_scale_negative.pov
+    --message "npr_threshold: opacity_scale -2 must be > 0")
+  bad_scene(WithAStrokeEntryWithoutAColour entry_without_colour.pov
+    --message "npr_strokes entry 1: no colour (give one, or colour auto)")
   bad_scene(WithADamagedExtendedDf3 damaged_df3.pov --make ext_truncated damaged.df3
     --message "Parse Error: damaged.df3: too few samples: 8 x 8 x 8 Float samples need 2048 bytes of data, the file has 102")
   bad_scene(WithGarbageInATextDf3 garbage_df3.pov --make text_garbage garbage.df3

@@ -122,6 +122,26 @@ hfnpr_golden_test(cylinder cylinder.pov cylinder_smooth)
 hfnpr_golden_test(steam_strokes steam_strokes.pov steam)
 hfnpr_golden_test(steam_strokes_with_bands steam_strokes.pov steam Declare=Steam_Bands=1)
 hfnpr_golden_test(two_plumes two_plumes.pov steam)
+# Stroke styles (issue 16): the steam with each style, and `colour auto` over a red and blue wall.
+set(STEAM_STYLES taper jitter pencil ink chalk image_brush)
+foreach(style IN LISTS STEAM_STYLES)
+  list(FIND STEAM_STYLES ${style} index)
+  math(EXPR number "${index} + 1")
+  hfnpr_golden_test(steam_strokes_${style} steam_brushes.pov steam Declare=Steam_Style=${number})
+endforeach()
+hfnpr_golden_test(steam_strokes_colour_auto steam_colour_auto.pov steam)
+hfnpr_golden_test(steam_bands_and_strokes_colour_auto steam_colour_auto.pov steam Declare=Steam_Bands=1)
+add_test(NAME strokes.colour_auto_over_a_red_and_blue_wall_is_the_smoke_over_each_by_the_formula
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/colour_auto_wall.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:imgsmoke>
+          ${CMAKE_SOURCE_DIR}/scenes ${HFNPR_VOLUMES_DIR} ${POVRAY_TEST_OUT}/colour_auto_wall)
+set_tests_properties(strokes.colour_auto_over_a_red_and_blue_wall_is_the_smoke_over_each_by_the_formula
+  PROPERTIES LABELS "povray;strokes")
+add_test(NAME strokes.brushes_and_jitter_give_the_same_image_at_any_thread_count
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/same_picture.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
+          $<TARGET_FILE:imgcmp> ${CONE_SCENES}/cone_brushes.pov ${POVRAY_TEST_OUT}/brushes_threads
+          "+WT1" "+WT3")
+set_tests_properties(strokes.brushes_and_jitter_give_the_same_image_at_any_thread_count PROPERTIES LABELS "povray;strokes")
+
 # The realistic steam of Figure 12a (stock media, emission only: the thesis settings take
 # half an hour at this size and are measured by bench/render instead).
 hfnpr_golden_test(steam_realistic_emission steam_realistic.pov steam Declare=Steam_Emission_Only=1)

@@ -17,3 +17,8 @@ set_target_properties(imglevels PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINA
 add_executable(imgdark imgdark.cpp)
 target_link_libraries(imgdark PRIVATE OpenImageIO::OpenImageIO)
 set_target_properties(imgdark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+
+# `colour auto` in a render: each stroke pixel is the smoke colour over the background.
+add_executable(imgsmoke imgsmoke.cpp)
+target_link_libraries(imgsmoke PRIVATE OpenImageIO::OpenImageIO)
+set_target_properties(imgsmoke PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)

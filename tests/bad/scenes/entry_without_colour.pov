@@ -1,0 +1,8 @@
+// tests/bad: an npr_strokes entry without a colour in a block without colour auto.
+#version 3.7;
+camera { location <0, 0, -3> look_at 0 }
+box { 0, 1 pigment { rgbt 1 } hollow
+  interior { media {
+    npr_strokes { [0.2 width 2] }
+    density { density_file df3 "vol.df3" interpolate 1 } } }
+  translate -0.5 }

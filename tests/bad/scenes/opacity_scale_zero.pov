@@ -1,0 +1,8 @@
+// tests/bad: colour auto with opacity_scale 0 in npr_strokes.
+#version 3.7;
+camera { location <0, 0, -3> look_at 0 }
+box { 0, 1 pigment { rgbt 1 } hollow
+  interior { media {
+    npr_strokes { [0.2 width 2] colour auto opacity_scale 0 }
+    density { density_file df3 "vol.df3" interpolate 1 } } }
+  translate -0.5 }
