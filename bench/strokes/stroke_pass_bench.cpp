@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -47,6 +48,35 @@ void BM_DrawStrokes640x480(benchmark::State& state) {
   std::vector<float> image(640 * 480 * 4, 1.0f);
   for (auto _ : state) {
     npr::drawStrokes(strokes, style, {image.data(), 640, 480});
+    benchmark::ClobberMemory();
+  }
+  strokesCounters(state, strokes);
+}
+
+// Drawing with each brush (issue 16): 0 plain, 1 pencil, 2 ink, 3 chalk, 4 an image brush of
+// 48 x 24 texels (nine bristles) stamped every 0.2 widths, 5 plain with taper 0.8 and jitter 1.5.
+void BM_DrawStrokesWithBrush640x480(benchmark::State& state) {
+  const auto map = npr::testing::steamLevelMap(640, 480);
+  auto style = figure12cStyle(true);
+  std::vector<float> bristles;
+  for (int y = 0; y < 24; ++y)
+    for (int x = 0; x < 48; ++x) bristles.push_back(float(0.5 + 0.5 * std::cos(y * 2.2)) * float(std::sin(3.14159 * (x + 0.5) / 48)));
+  const auto image = std::make_shared<const npr::BrushImage>(48, 24, bristles);
+  for (auto& l : style.levels) {
+    const int kind = int(state.range(0));
+    if (kind == 5) {
+      l.taper = 0.8;
+      l.jitter = 1.5;
+    } else {
+      l.brush.kind = npr::BrushKind(kind);
+      l.brush.image = kind == 4 ? image : nullptr;
+      l.brush.spacing = 0.2;
+    }
+  }
+  const auto strokes = npr::extractStrokes(map.view(), style);
+  std::vector<float> pixels(640 * 480 * 4, 1.0f);
+  for (auto _ : state) {
+    npr::drawStrokes(strokes, style, {pixels.data(), 640, 480});
     benchmark::ClobberMemory();
   }
   strokesCounters(state, strokes);
@@ -126,6 +156,7 @@ void BM_FlickerOfASlowPan320x240(benchmark::State& state) {
 BENCHMARK(BM_FlickerOfASlowPan320x240)->Arg(1)->Arg(0)->ArgName("coherent")->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ExtractStrokes640x480)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DrawStrokes640x480)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DrawStrokesWithBrush640x480)->DenseRange(0, 5)->ArgName("brush")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StrokePassPerFrame640x480)->Arg(1)->Arg(0)->ArgName("coherent")->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
