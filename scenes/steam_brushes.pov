@@ -11,16 +11,18 @@ global_settings { assumed_gamma 1.0 }
 background { rgb 1 }
 
 #ifndef (Steam_Style) #declare Steam_Style = 0; #end
+// The image brush shows its bristles only a few pixels wide: its strokes are drawn twice as wide.
+#declare W = (Steam_Style = 6 ? 2 : 1);
 
 box { 0, 1
   texture { pigment { rgbt 1 } }
   interior {
     media {
       npr_strokes {
-        [0.05 rgb 0.05 width 1.5]
-        [0.20 rgb 0.20 width 2]
-        [0.40 rgb 0.30 width 2.5]
-        [0.60 rgb 0.40 width 3]
+        [0.05 rgb 0.05 width 1.5 * W]
+        [0.20 rgb 0.20 width 2 * W]
+        [0.40 rgb 0.30 width 2.5 * W]
+        [0.60 rgb 0.40 width 3 * W]
         spacing 6
         keep 0.6
         seed 1
