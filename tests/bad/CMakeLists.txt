@@ -222,7 +222,7 @@ if(HFNPR_TEST_POVRAY)
   bad_scene(WithABrushFileThatIsNotAnImage brush_not_an_image.pov --make png_garbage not_an_image.png
     --message "npr_strokes entry 1: brush \"not_an_image.png\" is not an image OpenImageIO can read")
   bad_scene(WithABrushImageOf65535Squared brush_not_an_image.pov --make png_65535_squared not_an_image.png
-    --message "is 65535 x 65535 pixels; a brush image may be at most 4096 on each side")
+    --message "is 65535 x 65535 pixels" --message "a brush image may be at most 4096 on each side")
   bad_scene(WithABrushSpacingOnABuiltInBrush brush_spacing_on_pencil.pov
     --message "npr_strokes: brush pencil takes no spacing")
   bad_scene(WithTaperAboveOne taper_above_one.pov
