@@ -9,8 +9,7 @@ namespace npr::detail {
 namespace {
 
 double lattice(std::int64_t i, std::int64_t j, std::uint64_t seed) {
-  const std::uint64_t h = mixBits(mixBits(seed ^ std::uint64_t(i)) ^ std::uint64_t(j) * 0x9e3779b97f4a7c15ull);
-  return double(h >> 11) * 0x1.0p-53;
+  return unitInterval(mixBits(mixBits(seed ^ std::uint64_t(i)) ^ std::uint64_t(j) * 0x9e3779b97f4a7c15ull));
 }
 
 double smoothstep(double e0, double e1, double x) {

@@ -7,11 +7,9 @@
 namespace npr::detail {
 namespace {
 
-double unit(std::uint64_t bits) { return double(bits >> 11) * 0x1.0p-53; }
-
 void move(StrokePoint& p, double jitter, std::uint64_t hash) {
-  const double r = jitter * std::sqrt(unit(mixBits(hash)));
-  const double angle = 6.283185307179586 * unit(mixBits(hash ^ 0x5bd1e995u));
+  const double r = jitter * std::sqrt(unitInterval(mixBits(hash)));
+  const double angle = 6.283185307179586 * unitInterval(mixBits(hash ^ 0x5bd1e995u));
   p.x += r * std::cos(angle);
   p.y += r * std::sin(angle);
 }

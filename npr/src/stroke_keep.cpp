@@ -1,13 +1,6 @@
 #include "stroke_keep.h"
 
 namespace npr::detail {
-namespace {
-
-// Top 53 bits as a double in [0, 1): the same on every platform (unlike the standard
-// distributions, whose algorithms are left to the library).
-double unitInterval(std::uint64_t bits) { return double(bits >> 11) * 0x1.0p-53; }
-
-}  // namespace
 
 std::uint64_t mixBits(std::uint64_t x) {
   x += 0x9e3779b97f4a7c15ull;

@@ -28,4 +28,8 @@ class StrokeKeepChooser {
 // A 64-bit mix with good avalanche (the splitmix64 finaliser), for hashing keys.
 std::uint64_t mixBits(std::uint64_t x);
 
+// The top 53 bits as a double in [0, 1): the same on every platform (unlike the standard
+// distributions, whose algorithms are left to the library).
+inline double unitInterval(std::uint64_t bits) { return double(bits >> 11) * 0x1.0p-53; }
+
 }  // namespace npr::detail
