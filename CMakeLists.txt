@@ -25,6 +25,8 @@ option(HFNPR_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 if(HFNPR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # tests that search many random cases search fewer here: this pass is for memory errors
+  add_compile_definitions(HFNPR_SANITIZED=1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -239,5 +239,15 @@ TEST(IntervalLibraryCalls, ALibraryCallIsBoundedThroughItsInclusionFunctionOrAss
                  300);
 }
 
+// Found by fuzz_interval (fuzz/regressions/fuzz_interval/folded_nan_constant): with huge
+// parameters the constant folder makes an R-function of two overflowed values NaN; a NaN
+// constant is the whole line to the interval evaluator, and the output saturates as a point's does.
+TEST(IntervalBounds, AConstantFoldedToNaNBoundsWhatThePointEvaluatorGives) {
+  CompileOptions opt;
+  opt.params = {1e300, 1e300};
+  check_contains("my_model(x[3], a[2]) {\nmy_model = (1e300 * ((a[2] & a[1]) & (a[1] & a[1]))) & (a[1] & a[1]);\n}\n", 20,
+                 0, opt);
+}
+
 }  // namespace
 }  // namespace hfvox::test

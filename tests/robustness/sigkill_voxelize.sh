@@ -5,7 +5,8 @@
 #   sigkill_voxelize.sh HFVOX MODELS WORK
 #
 # 1. In the middle of sampling: a complete run writes out.df3 (steam.hf, --res 40); a run at
-#    --res 400 into the same file is killed after a second or two, while it still samples.
+#    --res 400 --dense (every sample evaluated: adaptive sampling would finish within the wait)
+#    into the same file is killed after a second or two, while it still samples.
 # 2. In the middle of writing: a complete run of a cheap model writes a 45 MB text DF3 and we
 #    time it; the same command is then killed at 40% ... 97% of that time, most kills landing
 #    while the file is encoded or written and flushed. Each time, out.df3 must be byte-identical
@@ -28,7 +29,7 @@ box=-8,-8,-8,8,8,8
 echo "== 1: killed while sampling steam.hf at --res 400"
 "$hfvox" voxelize "$models/steam.hf" -o out/out.df3 --res 40 --bbox $box --quiet
 cp out/out.df3 out/out.inc keep/
-"$hfvox" voxelize "$models/steam.hf" -o out/out.df3 --res 400 --bbox $box --quiet &
+"$hfvox" voxelize "$models/steam.hf" -o out/out.df3 --res 400 --bbox $box --quiet --dense &
 pid=$!
 sleep 1.5
 kill -0 $pid 2>/dev/null || fail "the --res 400 run ended within 1.5 s: nothing was interrupted"

@@ -1,5 +1,6 @@
 #include "eval/interval_evaluator.h"
 
+#include <cmath>
 #include <algorithm>
 #include <cfloat>
 
@@ -26,7 +27,7 @@ constexpr Interval kAnyFinite{-DBL_MAX, DBL_MAX};
 // What the library's saturation (registry.cpp) and the evaluator's output clamp make of a value:
 // an infinity becomes +-DBL_MAX; a NaN becomes a finite value (with an error, flagged here).
 Interval saturate(const Interval& v, std::uint32_t& may, ErrorKind nan_kind) {
-  if (v.is_whole()) {
+  if (v.is_whole() || std::isnan(v.lo) || std::isnan(v.hi)) {
     may |= error_bit(nan_kind);
     return kAnyFinite;
   }
@@ -39,7 +40,8 @@ IntervalTapeEvaluator::IntervalTapeEvaluator(std::shared_ptr<const tape::Compile
     : model_(std::move(model)), kernel_(model_->noise.get()), context_(model_->noise.get()) {
   const tape::Tape& t = model_->tape;
   regs_.assign(static_cast<size_t>(std::max(t.register_count, 1)), Interval{});
-  for (const auto& [r, v] : t.constants) regs_[r] = Interval::point(v);
+  // A constant the folder made NaN is, like any NaN, the whole line here.
+  for (const auto& [r, v] : t.constants) regs_[r] = std::isnan(v) ? Interval::whole() : Interval::point(v);
   size_t values = 0, nargs = 0;
   for (const Instr& in : t.code)
     if (in.op == Op::LibCall) {
@@ -94,7 +96,8 @@ std::uint32_t IntervalTapeEvaluator::evaluate(const Interval* box, Interval* out
         break;
       default: {
         std::uint32_t m = 0;
-        const Interval v = bound_operation(in, regs_.data(), kernel_, m);
+        Interval v = bound_operation(in, regs_.data(), kernel_, m);
+        if (std::isnan(v.lo) || std::isnan(v.hi)) v = Interval::whole();  // NaN: any value
         if (in.guard < 0 || mask_truth(regs_[in.guard]) != Truth::No) may |= m;
         if (in.dst >= 0) regs_[in.dst] = v;
         ++pc;

@@ -216,13 +216,20 @@ TEST(InclusionFunctions, EveryLibraryFunctionHasSoundnessSamples) {
     EXPECT_TRUE(inclusion_samples().count(std::string(f.name)) > 0) << f.name << " has no samples";
 }
 
+// Under the sanitizers (50x slower here) a shorter search: that pass looks for memory errors.
+#ifdef HFNPR_SANITIZED
+constexpr int kBoxesPerSample = 50;
+#else
+constexpr int kBoxesPerSample = 1000;
+#endif
+
 TEST(InclusionFunctions, EveryPointsValueLiesInItsBoxsInterval) {
   unsigned seed = 20261216;
   for (const Function& f : all_functions()) {
     if (f.interval == nullptr) continue;
     const auto it = inclusion_samples().find(std::string(f.name));
     if (it == inclusion_samples().end()) continue;
-    for (const Sample& sample : it->second) check_sample(f, sample, seed++, 1000, 12);
+    for (const Sample& sample : it->second) check_sample(f, sample, seed++, kBoxesPerSample, 12);
   }
 }
 
