@@ -38,6 +38,17 @@ inline bool all_finite(const Interval* a, int n) {
   return true;
 }
 
+// x - center for a call (x, center, ...) whose first two arguments are 3-D points, as
+// lib/common.h's rel().
+struct Rel {
+  Interval x, y, z;
+};
+inline Rel rel(const IntervalRef* args) {
+  const Interval* x = array(args, 0);
+  const Interval* c = array(args, 1);
+  return {x[0] - c[0], x[1] - c[1], x[2] - c[2]};
+}
+
 // ---- widening ----
 // Each bound moved outward by rel times its own magnitude (a relative error bound of fn).
 inline Interval widen_rel(const Interval& a, double rel) {

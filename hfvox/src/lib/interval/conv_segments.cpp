@@ -31,9 +31,10 @@ using interval::hull;
 
 namespace {
 
-// F's relative rounding error, with room (its terms are positive; a few dozen ulps at most,
-// SLEEF's atan2 and fused multiply-adds in the vector kernels included).
-constexpr double kFieldRelError = 1e-12;
+// F's relative rounding error, with room: its terms are positive, and theta - sin cos loses at
+// most a factor 25 to cancellation (theta >= 1/4 there), so even with the vector kernels' atan2
+// (SLEEF, 3.5 ulps) and fused multiply-adds it stays within a few hundred ulps.
+constexpr double kFieldRelError = 1e-11;
 // Beyond |s| (|x - a| + l) of this size F's intermediate squares may overflow, where fn takes
 // the contribution as 0: only the natural bound [0, l] is used there.
 constexpr double kOverflowScale = 1e70;

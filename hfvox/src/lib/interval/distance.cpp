@@ -18,15 +18,6 @@ using interval::sqr;
 
 namespace {
 
-struct Rel {
-  Interval x, y, z;
-};
-Rel rel(const IntervalRef* args) {
-  const Interval* x = array(args, 0);
-  const Interval* c = array(args, 1);
-  return {x[0] - c[0], x[1] - c[1], x[2] - c[2]};
-}
-
 // -(rho cos(atan R) - |along| sin(atan R)).
 Interval cone_distance(const Interval& along, const Interval& rho, const Interval& R) {
   const Interval t = interval::atan(R);

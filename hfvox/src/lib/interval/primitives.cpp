@@ -18,16 +18,6 @@ using interval::sqr;
 
 namespace {
 
-struct Rel {
-  Interval x, y, z;
-};
-// x - center, as lib/common.h's rel().
-Rel rel(const IntervalRef* args) {
-  const Interval* x = array(args, 0);
-  const Interval* c = array(args, 1);
-  return {x[0] - c[0], x[1] - c[1], x[2] - c[2]};
-}
-
 // The result where a rejection is possible: r (unless rejection is certain) and kRejected.
 Interval with_rejection(const Interval& r, bool certain, IntervalContext& ctx) {
   ctx.may_raise(ErrorKind::Model);
@@ -134,53 +124,49 @@ Interval block(IntervalRef* args, int, IntervalContext& ctx) {
 namespace {
 
 // 1 - (|u|^p + |v|^p)^q - |w|^e at one point of (|u|, |v|, |w|), as lib/primitives.cpp
-// computes it (finite_or there: non-finite values become kRejected).
+// computes it.
 double superell_at(double au, double av, double aw, double p, double q, double e) {
   return 1.0 - std::pow(std::pow(au, p) + std::pow(av, p), q) - std::pow(aw, e);
+}
+
+// The superellipsoid over the box for the shape parameters s1, s2: its values at the corners of
+// the ranges of |u|, |v|, |w|, widened by the rounding of the three powers (each within an ulp;
+// the inner sum's error is raised to the power q). whole() where a corner's value is not finite
+// (fn returns kRejected there, without an error).
+Interval superell_corners(const Rel& d, const Interval& a, const Interval& b, const Interval& c, double s1,
+                          double s2) {
+  const Interval au = interval::abs(divide_outside_eps(d.x, a)), av = interval::abs(divide_outside_eps(d.y, b));
+  const Interval aw = interval::abs(divide_outside_eps(d.z, c));
+  const double p = 2.0 / s2, q = s2 / s1, e = 2.0 / s1;
+  double lo = INFINITY, hi = -INFINITY, big = 1.0;
+  for (double u : {au.lo, au.hi})
+    for (double v : {av.lo, av.hi})
+      for (double w : {aw.lo, aw.hi}) {
+        const double f = superell_at(u, v, w, p, q, e);
+        if (!std::isfinite(f)) return Interval::whole();
+        lo = std::min(lo, f);
+        hi = std::max(hi, f);
+        big = std::max(big, std::fabs(f) + 2.0 + std::pow(w, e));  // bounds 1 + the two powers
+      }
+  return interval::widen_by({lo, hi}, 16 * DBL_EPSILON * (1.0 + std::fabs(q)) * big);
 }
 
 }  // namespace
 
 // With constant shape parameters s1, s2 every power has a fixed exponent, so the value is
 // monotone in each of |u|, |v|, |w| and its extremes over the box are at the corners of their
-// ranges; pow is faithful, so the corners are widened by the rounding of the three powers.
-// Shape parameters that vary over the box: the whole line.
+// ranges. Shape parameters that vary over the box: the whole line.
 Interval superell(IntervalRef* args, int, IntervalContext& ctx) {
   const Interval a = scalar(args, 2), b = scalar(args, 3), c = scalar(args, 4);
   const Interval s1 = scalar(args, 5), s2 = scalar(args, 6);
-  const Interval params[5] = {a, b, c, s1, s2};
   bool may_reject = false, certain = false;
-  for (const Interval& v : params) {
+  for (const Interval& v : {a, b, c, s1, s2}) {
     may_reject = may_reject || may_be_tiny(v);
     certain = certain || is_tiny(v);
   }
   if (certain) return with_rejection(Interval::whole(), true, ctx);
   Interval r = Interval::whole();
-  if (s1.is_point() && s2.is_point()) {
-    const Rel d = rel(args);
-    const Interval au = interval::abs(divide_outside_eps(d.x, a)), av = interval::abs(divide_outside_eps(d.y, b));
-    const Interval aw = interval::abs(divide_outside_eps(d.z, c));
-    const double p = 2.0 / s2.lo, q = s2.lo / s1.lo, e = 2.0 / s1.lo;
-    double lo = INFINITY, hi = -INFINITY, big = 1.0;
-    bool finite = true;
-    for (double u : {au.lo, au.hi})
-      for (double v : {av.lo, av.hi})
-        for (double w : {aw.lo, aw.hi}) {
-          const double f = superell_at(u, v, w, p, q, e);
-          finite = finite && std::isfinite(f);
-          lo = std::min(lo, f);
-          hi = std::max(hi, f);
-          big = std::max(big, std::fabs(f) + 2.0 + std::pow(w, e));
-        }
-    if (finite) {
-      // Each pow is within an ulp; the inner sum's error is raised to the power q.
-      const double err = 16 * DBL_EPSILON * (1.0 + std::fabs(q)) * big;
-      r = interval::widen_by({lo, hi}, err);
-    } else {
-      r = Interval::whole();  // fn returns kRejected there (without an error)
-    }
-  }
-  if (!r.finite()) r = hull(r, kRejected);  // finite_or(..., kRejected) in fn
+  if (s1.is_point() && s2.is_point()) r = superell_corners(rel(args), a, b, c, s1.lo, s2.lo);
   return may_reject ? with_rejection(r, false, ctx) : r;
 }
 
