@@ -139,12 +139,14 @@ inline Interval monotone(const Interval& a, F f, bool increasing) {
 }
 
 inline Interval exp(const Interval& a) {
+  if (a.is_whole()) return a;
   Interval r = monotone(a, [](double v) { return std::exp(v); }, true);
   r.lo = std::max(r.lo, 0.0);
   return r;
 }
 // log of the positive part (the caller handles a <= 0).
 inline Interval log_pos(const Interval& a) {
+  if (a.is_whole()) return a;
   return monotone({std::max(a.lo, DBL_TRUE_MIN), std::max(a.hi, DBL_TRUE_MIN)}, [](double v) { return std::log(v); },
                   true);
 }
