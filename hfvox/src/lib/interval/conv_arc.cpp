@@ -4,9 +4,9 @@
 // over the arc's angle: mu is the part's angle in radians) and fn's value at the box's centre.
 // As fn, the call writes theta clamped to 180 and angle + EPS back.
 //
-// Arcs whose parameters vary over the box get [0, their total angle]; an arc whose opening may
-// be negative (the closed form is not the integral there) or whose axis is degenerate (fn's
-// "rotation" is not one) makes the result the whole line.
+// Arcs whose parameters vary over the box, or whose axis is degenerate (fn's "rotation" is not
+// one then), get [0, their total angle]: the kernel is at most 1. An arc whose opening may be
+// negative (the closed form is not the integral there) makes the result the whole line.
 #include <algorithm>
 #include <cmath>
 
@@ -118,12 +118,8 @@ Interval conv_arc(IntervalRef* args, int, IntervalContext&) {
   const BoxCentre box = centre_of(x);
   for (int k = 0; k < n && !whole; ++k) {
     const double opening = std::min(theta[k].hi, 360.0) * kRd;
-    if (finite_box && arc_is_constant(args, k)) {
-      FieldBound bound;
-      if (!add_arc_parts(args, k, box, &bound)) {
-        whole = true;
-        break;
-      }
+    FieldBound bound;
+    if (finite_box && arc_is_constant(args, k) && add_arc_parts(args, k, box, &bound)) {
       const double err = kArcRelError * bound.kernel_at_nearest() + 1e-300;
       f = f + bound.over_box(arc_at(args, k, box.c), box.radius, err);
     } else {
