@@ -216,7 +216,9 @@ TEST(InclusionFunctions, EveryBoundShrinksToThePointsValueAsItsBoxShrinks) {
         if (f.params[i].kind == ParamKind::ArrayInOut)
           for (const Interval& e : out[i]) width = std::max(width, e.width());
       EXPECT_TRUE(std::isfinite(width)) << f.name << " h " << h;
-      if (h < 1e-3) EXPECT_LE(width, std::max(previous / 100, 1e-9)) << f.name << " h " << h;
+      if (h < 1e-3) {
+        EXPECT_LE(width, std::max(previous / 100, 1e-9)) << f.name << " h " << h;
+      }
       previous = width;
     }
   }
