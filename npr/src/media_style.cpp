@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "npr/lit_tones.h"
+
 namespace npr {
 
 Rgbft compositeOver(const Rgbft& c, const Rgbft& b) {
@@ -48,6 +50,7 @@ std::string MediaStyle::finalize() {
   thresholdLevelOf.assign(1, 0);
   strokeLevelOf.assign(1, 0);
   if (!threshold && !strokes) return "media has no npr block";
+  if (castsShadow && !threshold) return "npr_casts_shadow needs an npr_threshold block in the same media";
   if (threshold) {
     std::string e = checkEntries(threshold->entries, "npr_threshold");
     if (!e.empty()) return e;
@@ -58,6 +61,7 @@ std::string MediaStyle::finalize() {
     if (threshold->outline && !(threshold->outline->width > 0))
       return "npr_threshold: outline width " + std::to_string(threshold->outline->width) +
              " must be greater than 0";
+    if (std::string lit = litStyleError(*threshold); !lit.empty()) return lit;
   }
   if (strokes) {
     std::string e = checkEntries(strokes->entries, "npr_strokes");

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "npr/lit_style.h"
 #include "npr/stroke_style.h"
 #include "npr/threshold_crossings.h"
 
@@ -31,6 +32,7 @@ Rgbft compositeOver(const Rgbft& level, const Rgbft& behind);
 struct ThresholdEntry {
   double threshold = 0;
   Rgbft colour;
+  std::optional<Rgbft> shadow;  // `shadow C`: the level's shadow tone (lit blocks only)
 };
 
 // An outline drawn where the cartoon level changes (npr_threshold's `outline C width W`): the
@@ -46,6 +48,7 @@ struct ThresholdStyle {
   std::vector<ThresholdEntry> entries;  // strictly increasing thresholds
   CrossingOptions crossing;             // exact (default) or sampled N
   std::optional<ThresholdOutline> outline;
+  std::optional<LitStyle> lit;  // `lit { }`: light and shadow tones (npr/lit_tones.h)
 };
 
 struct StrokeEntry {
@@ -62,6 +65,9 @@ struct StrokeMediaStyle {
 struct MediaStyle {
   std::optional<ThresholdStyle> threshold;
   std::optional<StrokeMediaStyle> strokes;
+  // `npr_casts_shadow on` (media level): shadow rays crossing the threshold block's shadow
+  // level are blocked, so other objects get the cartoon's flat shadow.
+  bool castsShadow = false;
 
   // Filled by finalize():
   std::vector<double> thresholds;       // all thresholds of both blocks, strictly increasing

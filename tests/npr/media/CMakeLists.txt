@@ -1,5 +1,6 @@
 # What a media's npr blocks mean, without POV-Ray: merging thresholds, checks, compositing.
-add_executable(npr_media_tests media_style_tests.cpp frame_record_tests.cpp volume_series_tests.cpp)
+add_executable(npr_media_tests media_style_tests.cpp frame_record_tests.cpp volume_series_tests.cpp
+  lit_tones_tests.cpp)
 target_link_libraries(npr_media_tests PRIVATE npr GTest::gtest_main)
 target_compile_options(npr_media_tests PRIVATE -Wall -Wextra)
 hfnpr_gtests(npr_media_tests "npr.media." npr unit)
