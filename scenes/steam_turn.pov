@@ -4,7 +4,9 @@
 // of F is the single picture at clock (k-1)/(F-1): every frame is an independent job.
 // Steam_Turn_Strokes = 1 draws the stroke method (scenes/steam_strokes.pov) instead of the
 // density-threshold cartoon (scenes/steam_threshold.pov); Steam_Turn_Coherent = 0 turns off the
-// strokes' frame-coherent random choices (the thesis's behaviour).
+// strokes' frame-coherent random choices (the thesis's behaviour); Steam_Turn_Lit = 1 draws the
+// lit cartoon of scenes/steam_lit.pov (two tones per level, cast shadows) with the light fixed
+// on the upper left of the first frame while the camera turns.
 //
 //   hfvox voxelize models/steam.hf -o steam.df3 --res 200 --bbox -8,-8,-8,8,8,8 --format df3-float
 //   tools/render-frames --out out/steam_turn scenes/steam_turn.pov scenes/steam_turn.ini +L<folder of steam.inc>
@@ -14,6 +16,7 @@
 
 #ifndef (Steam_Turn_Strokes) #declare Steam_Turn_Strokes = 0; #end
 #ifndef (Steam_Turn_Coherent) #declare Steam_Turn_Coherent = 1; #end
+#ifndef (Steam_Turn_Lit) #declare Steam_Turn_Lit = 0; #end
 #declare Steam_Camera_Angle = 360 * clock;
 #include "steam_camera.inc"
 
@@ -22,6 +25,9 @@ global_settings { assumed_gamma 1.0 }
   background { rgb 1 }
 #else
   background { rgb 0 }
+#end
+#if (Steam_Turn_Lit)
+  light_source { <-60, 40, -30> rgb 1 }
 #end
 
 box { 0, 1
@@ -41,11 +47,20 @@ box { 0, 1
         }
       #else
         npr_threshold {
-          [0.05 rgb 0.25]
-          [0.15 rgb 0.45]
-          [0.30 rgb 0.65]
-          [0.45 rgb 0.85]
-          [0.60 rgb 1.00]
+          #if (Steam_Turn_Lit)
+            [0.05 rgb 0.40 shadow rgb 0.22]
+            [0.15 rgb 0.55 shadow rgb 0.32]
+            [0.30 rgb 0.70 shadow rgb 0.42]
+            [0.45 rgb 0.85 shadow rgb 0.52]
+            [0.60 rgb 1.00 shadow rgb 0.62]
+            lit { tones 2 light 1 cast_shadows on }
+          #else
+            [0.05 rgb 0.25]
+            [0.15 rgb 0.45]
+            [0.30 rgb 0.65]
+            [0.45 rgb 0.85]
+            [0.60 rgb 1.00]
+          #end
           crossing exact
         }
       #end

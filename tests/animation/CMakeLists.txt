@@ -20,8 +20,8 @@ function(hfnpr_animation_test name script)
     ENVIRONMENT "POVRAY=${HFNPR_POVRAY_BIN};HFVOX=$<TARGET_FILE:hfvox>;IMGCMP=$<TARGET_FILE:imgcmp>;FRAME_CHANGE=$<TARGET_FILE:frame_change>;DF3_AVERAGE=$<TARGET_FILE:df3_average>;TOOLS=${ANIMATION_TOOLS};SCENES=${CMAKE_SOURCE_DIR}/scenes;MODELS=${CMAKE_SOURCE_DIR}/models;OUT=${ANIMATION_TEST_OUT}/${name}")
 endfunction()
 
-# The camera turn (scenes/steam_turn.pov), cartoon and strokes.
-foreach(style cartoon strokes)
+# The camera turn (scenes/steam_turn.pov), cartoon, strokes and the lit cartoon (fixed light).
+foreach(style cartoon strokes lit)
   hfnpr_animation_test(camera_turn_${style}_first_and_last_frames_match camera_turn.sh first_last ${style})
   hfnpr_animation_test(camera_turn_${style}_frame_k_equals_a_single_render_at_its_clock camera_turn.sh frame_k ${style})
 endforeach()

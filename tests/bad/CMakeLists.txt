@@ -216,6 +216,22 @@ if(HFNPR_TEST_POVRAY)
     --message "strokes_without_entries.pov' line" --message "npr_strokes needs at least one [threshold colour] entry")
   bad_scene(WithNprThresholdWithoutEntries threshold_without_entries.pov
     --message "threshold_without_entries.pov' line" --message "Parse Error: npr_threshold needs at")
+  bad_scene(WithLitTonesBelowOne lit_tones_below_one.pov
+    --message "lit_tones_below_one.pov' line" --message "npr_threshold lit: tones 0 must be from 1 to 256")
+  bad_scene(WithLitTonesNotAWholeNumber lit_tones_not_whole.pov
+    --message "lit_tones_not_whole.pov' line 7" --message "npr_threshold lit: tones must be a whole number, not 2.5")
+  bad_scene(WithALitLightThatDoesNotExist lit_light_that_does_not_exist.pov
+    --message "lit_light_that_does_not_exist.pov' line 7"
+    --message "npr_threshold lit: light 2 does not exist: the scene has 1 light_source")
+  bad_scene(WithALitBlockInASceneWithoutLights lit_light_default_without_lights.pov
+    --message "lit_light_default_without_lights.pov' line 6"
+    --message "npr_threshold lit: light 1 does not exist: the scene has 0 light_sources (lit uses light 1 unless it names one)")
+  bad_scene(WithAShadowColourWithoutLit shadow_colour_without_lit.pov
+    --message "shadow_colour_without_lit.pov' line"
+    --message "npr_threshold entry 2: a 'shadow' colour needs a lit { } block in the same npr_threshold")
+  bad_scene(WithNprCastsShadowBeforeItsThreshold casts_shadow_without_threshold.pov
+    --message "casts_shadow_without_threshold.pov' line 7"
+    --message "npr_casts_shadow needs an npr_threshold block before it in the same media")
   bad_scene(WithADamagedExtendedDf3 damaged_df3.pov --make ext_truncated damaged.df3
     --message "Parse Error: damaged.df3: too few samples: 8 x 8 x 8 Float samples need 2048 bytes of data, the file has 102")
   bad_scene(WithGarbageInATextDf3 garbage_df3.pov --make text_garbage garbage.df3

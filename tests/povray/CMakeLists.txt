@@ -132,3 +132,20 @@ add_test(NAME threshold.outline_lies_on_the_level_boundaries
           ${CMAKE_CURRENT_SOURCE_DIR}/strokes_cone.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
           $<TARGET_FILE:imgdark> ${CONE_SCENES} ${POVRAY_TEST_OUT}/outline_cone)
 set_tests_properties(threshold.outline_lies_on_the_level_boundaries PROPERTIES LABELS "povray;threshold")
+
+# Lit cartoon levels (npr_threshold lit { }, npr_casts_shadow) on analytic balls: tones, cast
+# shadows and the wall's shadow against their closed form; tones 1, mirrored light, threads.
+function(hfnpr_lit_test name case)
+  add_test(NAME threshold.lit_${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lit_spheres.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
+            $<TARGET_FILE:lit_check> $<TARGET_FILE:imgcmp> ${CONE_SCENES} ${POVRAY_TEST_OUT}/lit_${case} ${case})
+  set_tests_properties(threshold.lit_${name} PROPERTIES LABELS "povray;threshold;lit")
+endfunction()
+hfnpr_lit_test(two_tones_on_a_sphere_change_at_the_closed_form_terminator tones2)
+hfnpr_lit_test(four_tones_on_a_sphere_follow_the_closed_form_of_n_dot_l tones4)
+hfnpr_lit_test(tones_of_a_function_density_follow_the_closed_form function)
+hfnpr_lit_test(a_second_sphere_casts_a_shadow_with_the_closed_form_outline shadow)
+hfnpr_lit_test(a_wall_gets_the_cartoon_shadow_only_with_npr_casts_shadow wall)
+hfnpr_lit_test(one_tone_is_the_unlit_cartoon_pixel_for_pixel one_tone)
+hfnpr_lit_test(the_mirrored_light_gives_the_mirrored_picture mirror)
+hfnpr_lit_test(cast_shadows_are_the_same_at_one_and_two_threads_with_antialiasing threads)

@@ -17,3 +17,8 @@ set_target_properties(imglevels PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINA
 add_executable(imgdark imgdark.cpp)
 target_link_libraries(imgdark PRIVATE OpenImageIO::OpenImageIO)
 set_target_properties(imgdark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+
+# A lit cartoon of analytic balls against its closed form (tests/povray/lit_spheres.sh).
+add_executable(lit_check lit_check.cpp)
+target_link_libraries(lit_check PRIVATE OpenImageIO::OpenImageIO)
+set_target_properties(lit_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)

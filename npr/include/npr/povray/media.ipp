@@ -17,7 +17,9 @@
 #include "backend/math/matrices.h"
 #include "backend/pattern/warps.h"
 
+#include "npr/density_gradient.h"
 #include "npr/frame_record.h"
+#include "npr/lit_tones.h"
 #include "npr/media_style.h"
 #include "npr/threshold_crossings.h"
 
@@ -49,6 +51,7 @@ class NprMediaBinding
 				{
 					finder.reset(new npr::VolumeCrossingFinder(volume,
 					             npr::interpolationFromPovray(density->Vals.Density_File->Interpolation)));
+					gradient.reset(new npr::VolumeGradient(volume, finder->interpolation()));
 					warps = density->Warps;
 				}
 			}
@@ -58,6 +61,13 @@ class NprMediaBinding
 		}
 
 		npr::CrossingResult Find(const npr::MediaStyle& style, const Ray& ray, DBL depth, TraceThreadData *td) const
+		{
+			return FindLevels(ray, 0.0, depth, &style.thresholds[0], (int)style.thresholds.size(), style.crossing, td);
+		}
+
+		// The crossings of `count` thresholds on the ray's segment [t0, t1].
+		npr::CrossingResult FindLevels(const Ray& ray, DBL t0, DBL t1, const double *thresholds, int count,
+		                               const npr::CrossingOptions& options, TraceThreadData *td) const
 		{
 			if(finder)
 			{
@@ -71,19 +81,61 @@ class NprMediaBinding
 				Npr_Warp(p1, warps);
 				r.origin = npr::Vec3{p0[X], p0[Y], p0[Z]};
 				r.direction = npr::Vec3{p1[X] - p0[X], p1[Y] - p0[Y], p1[Z] - p0[Z]};
-				return finder->find(r, 0.0, depth, &style.thresholds[0], (int)style.thresholds.size(), style.crossing);
+				return finder->find(r, t0, t1, thresholds, count, options);
 			}
 			NprPigmentDensity f(density, td);
 			npr::Ray r;
 			r.origin = npr::Vec3{ray.Origin[X], ray.Origin[Y], ray.Origin[Z]};
 			r.direction = npr::Vec3{ray.Direction[X], ray.Direction[Y], ray.Direction[Z]};
-			return npr::findFunctionCrossings(f, r, 0.0, depth, &style.thresholds[0], (int)style.thresholds.size(), style.crossing);
+			return npr::findFunctionCrossings(f, r, t0, t1, thresholds, count, options);
+		}
+
+		// The density's gradient at world point p (lit levels, npr/density_gradient.h): a density
+		// file's exactly, from its interpolant in the unit cube, brought back to world space by the
+		// transposed inverse of each transformation (last first); any other density by central
+		// differences of step h.
+		Vector3d Gradient(const Vector3d& p, DBL h, TraceThreadData *td) const
+		{
+			if(finder)
+			{
+				VECTOR u;
+				Assign_Vector(u, *p);
+				Npr_Warp(u, warps);
+				const npr::Vec3 g = (*gradient)(npr::Vec3{u[X], u[Y], u[Z]});
+				VECTOR n = {g.x, g.y, g.z};
+				std::vector<const WARP *> chain;
+				for(const WARP *w = warps; w != NULL; w = w->Next_Warp)
+					chain.push_back(w);
+				for(std::vector<const WARP *>::reverse_iterator w(chain.rbegin()); w != chain.rend(); w++)
+					if((*w)->Warp_Type == TRANSFORM_WARP)
+						MTransNormal(n, n, &(reinterpret_cast<const TRANS *>(*w)->Trans));
+				return Vector3d(n[X], n[Y], n[Z]);
+			}
+			NprPigmentDensity f(density, td);
+			const npr::Vec3 g = npr::CentralDifferenceGradient(f, h)(npr::Vec3{p[X], p[Y], p[Z]});
+			return Vector3d(g.x, g.y, g.z);
+		}
+
+		// How far a ray along `direction` (world) must go to leave a level surface it starts on:
+		// half a voxel of a density file (the largest of its axes' steps), else `otherwise`.
+		DBL SurfaceOffset(const Vector3d& direction, DBL otherwise) const
+		{
+			if(!finder)
+				return otherwise;
+			VECTOR o = {0.0, 0.0, 0.0}, e;
+			Assign_Vector(e, *direction);
+			Npr_Warp(o, warps);
+			Npr_Warp(e, warps);
+			const npr::Volume& v = finder->volume();
+			const DBL cells = max(fabs(e[X] - o[X]) * v.nx(), max(fabs(e[Y] - o[Y]) * v.ny(), fabs(e[Z] - o[Z]) * v.nz()));
+			return cells > 0.0 ? 0.5 / cells : otherwise;
 		}
 
 		bool IsExact() const { return (bool)finder; }
 
 	private:
 		std::unique_ptr<npr::VolumeCrossingFinder> finder;
+		std::unique_ptr<npr::VolumeGradient> gradient; // with the finder: its interpolant's gradient
 		const WARP *warps = NULL;
 		const PIGMENT *density = NULL;
 
@@ -189,15 +241,21 @@ static inline bool Npr_AnyNprMedia(const MediaVector& medias)
 	return false;
 }
 
+#include "npr/povray/lit_levels.ipp" // lit { } tones and cartoon shadows
+
 // The npr media of `medias` along the ray's segment [0, isect.Depth]: each composites the
-// colour of the deepest level its ray reaches over `colour` (what lies behind), and a pixel's
-// centre ray records its levels when the frame has a stroke pass. Shadow rays pass npr media
-// untouched: they cast no shadow and need no light sampling.
+// colour of the deepest level its ray reaches over `colour` (what lies behind; a lit level's
+// tone at its first crossing), and a pixel's centre ray records its levels when the frame has
+// a stroke pass. Shadow rays pass npr media untouched unless a shadow level blocks them
+// (Npr_ShadowRay: lit points' own shadows, npr_casts_shadow).
 static void Npr_ComputeMedia(const MediaVector& medias, const Ray& ray, const Intersection& isect,
-                             Colour& colour, TraceThreadData *td)
+                             Colour& colour, TraceThreadData *td, Trace *trace, Trace::TraceTicket& ticket)
 {
 	if(ray.IsShadowTestRay())
+	{
+		Npr_ShadowRay(medias, ray, isect, colour, td);
 		return;
+	}
 	for(MediaVector::const_iterator i(medias.begin()); i != medias.end(); i++)
 	{
 		const Media& media = **i;
@@ -214,7 +272,10 @@ static void Npr_ComputeMedia(const MediaVector& medias, const Ray& ray, const In
 			npr::Rgbft behind;
 			behind.red = colour.red(); behind.green = colour.green(); behind.blue = colour.blue();
 			behind.filter = colour.filter(); behind.transmit = colour.transm();
-			const npr::Rgbft out = npr::compositeOver(style.threshold->entries[level - 1].colour, behind);
+			const npr::Rgbft shown = !npr::needsLight(*style.threshold) ? style.threshold->entries[level - 1].colour :
+				Npr_LitLevelColour(media, *style.threshold, level, ray, found.firstCrossing[npr::mergedLevelOf(style, level) - 1],
+				                   isect.Depth, td, trace, ticket);
+			const npr::Rgbft out = npr::compositeOver(shown, behind);
 			colour = Colour(out.red, out.green, out.blue, out.filter, out.transmit);
 		}
 	}

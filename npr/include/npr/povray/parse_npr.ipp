@@ -9,6 +9,7 @@
 //     crossing exact               (default) every level found, depths to 1e-7 of the segment
 //     crossing sampled N           N evenly spaced samples per segment (the thesis's search)
 //     outline C width W            a line of colour C, W pixels wide, where the level changes
+//     lit { ... }                  light and shadow tones per level (parse_lit.ipp)
 //   }
 //
 //   npr_strokes {
@@ -80,6 +81,7 @@ void Parser::Parse_Npr_Threshold(Media *media)
 			entry.threshold = Parse_Float();
 			Parse_Comma();
 			entry.colour = Npr_ParseColour();
+			Parse_Npr_Shadow_Colour(entry);
 			GET(RIGHT_SQUARE_TOKEN);
 			threshold.entries.push_back(entry);
 		}
@@ -111,6 +113,12 @@ void Parser::Parse_Npr_Threshold(Media *media)
 					Error("npr_threshold: expected 'width W' after the outline colour");
 				outline.width = (float)Parse_Float();
 				threshold.outline = outline;
+			}
+			else if(Npr_TokenIs("lit"))
+			{
+				npr::LitStyle lit;
+				Parse_Npr_Lit(lit);
+				threshold.lit = lit;
 			}
 			else
 			{
@@ -253,3 +261,5 @@ bool Parser::Parse_Npr_Density_Series(DENSITY_FILE *df)
 }
 
 }
+
+#include "npr/povray/parse_lit.ipp" // lit { } and npr_casts_shadow

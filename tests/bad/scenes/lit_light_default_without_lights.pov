@@ -1,0 +1,8 @@
+// tests/bad: a lit block (light 1 by default) in a scene without light sources.
+#version 3.7;
+camera { location <0, 0, -3> look_at 0 }
+box { 0, 1 pigment { rgbt 1 } hollow
+  interior { media {
+    npr_threshold { [0.2 rgb 0.5] lit { tones 3 } }
+    density { density_file df3 "vol.df3" interpolate 1 } } }
+  translate -0.5 }
