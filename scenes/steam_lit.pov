@@ -20,19 +20,20 @@
 #ifndef (Steam_Gooch) #declare Steam_Gooch = 0; #end
 #ifndef (Steam_Ground) #declare Steam_Ground = 0; #end
 
+// Closer than steam_camera.inc: the dense lower half of the plume fills the picture's height.
 #if (Steam_Ground)
-  camera { location <0, 9, -40> look_at <0, -1, 0> angle 34 }
+  camera { location <0, 4, -30> look_at <0, -2.5, 0> angle 32 }
 #else
-  #include "steam_camera.inc"
+  camera { location <0, -1.5, -24> look_at <0, -1.5, 0> angle 32 }
 #end
 
 global_settings { assumed_gamma 1.0 }
-background { rgb <0.55, 0.62, 0.72> }
+background { rgb 0 }
 // Upper left (or right), a little in front of the plume.
 light_source { <60 * Steam_Light_Side, 40, -30> rgb 1 }
 
 #if (Steam_Ground)
-  plane { y, -8 pigment { rgb <0.85, 0.8, 0.7> } finish { ambient 0.35 diffuse 0.65 } }
+  plane { y, -8 pigment { rgb <0.45, 0.42, 0.38> } finish { ambient 0.3 diffuse 0.7 } }
 #end
 
 box { 0, 1
@@ -40,11 +41,11 @@ box { 0, 1
   interior {
     media {
       npr_threshold {
-        [0.05 rgb 0.40 shadow rgb 0.22]
-        [0.15 rgb 0.55 shadow rgb 0.32]
-        [0.30 rgb 0.70 shadow rgb 0.42]
-        [0.45 rgb 0.85 shadow rgb 0.52]
-        [0.60 rgb 1.00 shadow rgb 0.62]
+        [0.05 rgb 0.25 shadow rgb 0.15]   // the thesis's greys (steam_threshold.pov), lit
+        [0.15 rgb 0.45 shadow rgb 0.27]   // and a shadow tone of each, 0.6 times as bright
+        [0.30 rgb 0.65 shadow rgb 0.39]
+        [0.45 rgb 0.85 shadow rgb 0.51]
+        [0.60 rgb 1.00 shadow rgb 0.60]
         crossing exact
         lit {
           tones Steam_Tones
