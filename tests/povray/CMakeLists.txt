@@ -139,7 +139,7 @@ function(hfnpr_lit_test name case)
   add_test(NAME threshold.lit_${name}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lit_spheres.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
             $<TARGET_FILE:lit_check> $<TARGET_FILE:imgcmp> ${CONE_SCENES} ${POVRAY_TEST_OUT}/lit_${case} ${case})
-  set_tests_properties(threshold.lit_${name} PROPERTIES LABELS "povray;threshold;lit")
+  set_tests_properties(threshold.lit_${name} PROPERTIES LABELS "povray;threshold;lit_levels")
 endfunction()
 hfnpr_lit_test(two_tones_on_a_sphere_change_at_the_closed_form_terminator tones2)
 hfnpr_lit_test(four_tones_on_a_sphere_follow_the_closed_form_of_n_dot_l tones4)

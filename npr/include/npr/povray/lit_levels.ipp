@@ -2,8 +2,8 @@
 // `npr_casts_shadow on` (patch 0011-npr-lit-levels.patch).
 //
 // Included by media.ipp (inside POV-Ray's media.cpp, in namespace pov, after NprMediaBinding;
-// media.ipp includes npr/lit_tones.h). What the tones are
-// is npr's (npr/lit_tones.h); here are the light, the normal at the crossing and the shadow rays:
+// media.ipp includes npr/lit_tones.h). What the tones are is npr's (npr/lit_tones.h); here are
+// the light, the normal at the crossing and the shadow rays:
 //   - a lit level's colour at a ray's first crossing of it: N from the density's gradient there
 //     (NprMediaBinding::Gradient), L towards the scene's K-th light as POV-Ray aims shadow rays,
 //     and with `cast_shadows on`, for points that face the light, POV-Ray's own shadow test
@@ -25,6 +25,16 @@ struct NprShadowQuery
 };
 static thread_local const NprShadowQuery *Npr_ShadowQuery = NULL;
 
+// Registers a query for the shadow test in its scope (also when the render is aborted in it).
+class NprShadowQueryScope
+{
+	public:
+		NprShadowQueryScope(const NprShadowQuery& query) : outer(Npr_ShadowQuery) { Npr_ShadowQuery = &query; }
+		~NprShadowQueryScope() { Npr_ShadowQuery = outer; }
+	private:
+		const NprShadowQuery *outer;
+};
+
 // The unit direction from p towards the light, as Trace::ComputeOneWhiteLightRay aims its
 // shadow rays (parallel and cylinder lights shine along their axis).
 static Vector3d Npr_DirectionToLight(const LightSource& light, const Vector3d& p)
@@ -44,14 +54,11 @@ static bool Npr_InCartoonShadow(const Media& media, const npr::ThresholdStyle& s
 {
 	const NprShadowQuery query = { &media, npr::selfShadowThreshold(style, level), p,
 	                               media.Npr_Binding->SurfaceOffset(toLight, 1.0e-3 * scale) };
-	const NprShadowQuery *outer = Npr_ShadowQuery;
-	Npr_ShadowQuery = &query;
+	const NprShadowQueryScope scope(query);
 	Ray lightRay(ray); // keeps the ray's interiors: it starts inside the media's container
 	DBL lightDepth = 0.0;
 	RGBColour lightColour;
-	const bool shadowed = trace->TestShadow(light, lightDepth, lightRay, p, lightColour, ticket);
-	Npr_ShadowQuery = outer;
-	return shadowed;
+	return trace->TestShadow(light, lightDepth, lightRay, p, lightColour, ticket);
 }
 
 // The colour of npr_threshold level `level` where the ray first crosses it (depth t of a segment

@@ -6,7 +6,8 @@
 //
 // A media with an npr block does no emission, absorption or scattering integration and no
 // light sampling: its colour along a ray is the colour of the deepest threshold level the ray
-// reaches, composited over what lies behind. Media without npr blocks never get here beyond
+// reaches, composited over what lies behind. Only a lit block (lit_levels.ipp) looks at one
+// light, at one point per ray. Media without npr blocks never get here beyond
 // one pointer test per media in ComputeMedia.
 
 #include <cstdio>
@@ -53,6 +54,9 @@ class NprMediaBinding
 					             npr::interpolationFromPovray(density->Vals.Density_File->Interpolation)));
 					gradient.reset(new npr::VolumeGradient(volume, finder->interpolation()));
 					warps = density->Warps;
+					for(const WARP *w = warps; w != NULL; w = w->Next_Warp)
+						if(w->Warp_Type == TRANSFORM_WARP)
+							transformsLastFirst.insert(transformsLastFirst.begin(), &(reinterpret_cast<const TRANS *>(w)->Trans));
 				}
 			}
 			this->density = density;
@@ -103,12 +107,8 @@ class NprMediaBinding
 				Npr_Warp(u, warps);
 				const npr::Vec3 g = (*gradient)(npr::Vec3{u[X], u[Y], u[Z]});
 				VECTOR n = {g.x, g.y, g.z};
-				std::vector<const WARP *> chain;
-				for(const WARP *w = warps; w != NULL; w = w->Next_Warp)
-					chain.push_back(w);
-				for(std::vector<const WARP *>::reverse_iterator w(chain.rbegin()); w != chain.rend(); w++)
-					if((*w)->Warp_Type == TRANSFORM_WARP)
-						MTransNormal(n, n, &(reinterpret_cast<const TRANS *>(*w)->Trans));
+				for(std::vector<const TRANSFORM *>::const_iterator t(transformsLastFirst.begin()); t != transformsLastFirst.end(); t++)
+					MTransNormal(n, n, *t);
 				return Vector3d(n[X], n[Y], n[Z]);
 			}
 			NprPigmentDensity f(density, td);
@@ -137,6 +137,7 @@ class NprMediaBinding
 		std::unique_ptr<npr::VolumeCrossingFinder> finder;
 		std::unique_ptr<npr::VolumeGradient> gradient; // with the finder: its interpolant's gradient
 		const WARP *warps = NULL;
+		std::vector<const TRANSFORM *> transformsLastFirst; // the warps' transformations, for normals
 		const PIGMENT *density = NULL;
 
 		// POV-Ray's density at a point, as media sees it (the product of the media's density
