@@ -5,7 +5,7 @@
 # orthographic rays through the pixel centres of columns c and W - 1 - c mirror exactly).
 #
 #   lit_spheres.sh POVRAY MAKE_VOLUME LIT_CHECK IMGCMP SCENES OUT CASE
-# CASE: tones2 | tones4 | function | shadow | wall | one_tone | mirror | threads
+# CASE: tones2 | tones4 | function | shadow | wall | one_tone | mirror | threads | shadow_rays
 set -euo pipefail
 povray=$1 make_volume=$2 lit_check=$3 imgcmp=$4 scenes=$5 out=$6 case=$7
 mkdir -p "$out"; cd "$out"
@@ -66,5 +66,16 @@ case $case in
     render one_thread.png "${common[@]}" +WT1
     render two_threads.png "${common[@]}" +WT2
     "$imgcmp" one_thread.png two_threads.png --diff-out diff.png ;;
+  shadow_rays)  # only what is asked: POV-Ray counts no shadow ray without cast_shadows (it prints
+    # "Shadow Ray Tests" only when there was one), with or without lit, and some with it
+    volume "$one_ball"
+    render unlit.png Declare=Lit_On=0
+    render lit.png Declare=Lit_Tones=2
+    render shadows.png Declare=Lit_Tones=2 Declare=Lit_Shadows=1
+    for log in unlit.log lit.log; do
+      if grep -H "Shadow Ray Tests" "$log"; then echo "FAIL: $log: shadow rays without cast_shadows"; exit 1; fi
+    done
+    grep -H "Shadow Ray Tests" shadows.log || { echo "FAIL: no shadow ray with cast_shadows on"; exit 1; }
+    echo PASS ;;
   *) echo "lit_spheres.sh: unknown case $case" >&2; exit 2 ;;
 esac
