@@ -13,6 +13,7 @@
 
 #include "npr/smoke_colour.h"
 #include "npr/stroke_options.h"
+#include "npr/lit_style.h"
 #include "npr/stroke_style.h"
 #include "npr/threshold_crossings.h"
 
@@ -35,6 +36,7 @@ struct ThresholdEntry {
   Rgbft colour;
   bool colourAuto = false;   // [T colour auto]
   bool colourGiven = true;   // false: [T] alone, for a block with `colour auto`
+  std::optional<Rgbft> shadow;  // `shadow C`: the level's shadow tone (lit blocks only)
 };
 
 // An outline drawn where the cartoon level changes (npr_threshold's `outline C width W`): the
@@ -52,6 +54,7 @@ struct ThresholdStyle {
   std::optional<ThresholdOutline> outline;
   bool colourAuto = false;  // `colour auto`: every band is the smoke's layer over what is behind
   SmokeColour smoke;        // smoke_colour, opacity_scale
+  std::optional<LitStyle> lit;  // `lit { }`: light and shadow tones (npr/lit_tones.h)
 };
 
 // The colour band `level` (1-based) lays over what is behind it: its entry's colour, or with
@@ -76,6 +79,9 @@ struct StrokeMediaStyle {
 struct MediaStyle {
   std::optional<ThresholdStyle> threshold;
   std::optional<StrokeMediaStyle> strokes;
+  // `npr_casts_shadow on` (media level): shadow rays crossing the threshold block's shadow
+  // level are blocked, so other objects get the cartoon's flat shadow.
+  bool castsShadow = false;
 
   // Filled by finalize():
   std::vector<double> thresholds;       // all thresholds of both blocks, strictly increasing

@@ -12,6 +12,7 @@
 //     colour auto                  every band: the smoke's colour over what is behind it,
 //     smoke_colour C               with opacity 1 - exp(-A T) (C default white,
 //     opacity_scale A              A default 3); [T colour auto] for one band, [T] with the block's
+//     lit { ... }                  light and shadow tones per level (parse_lit.ipp)
 //   }
 //
 //   npr_strokes {
@@ -220,6 +221,7 @@ void Parser::Parse_Npr_Threshold(Media *media)
 			const NprEntryColour colour = Npr_ParseEntryColour(*this, entry.colour);
 			entry.colourAuto = colour == NPR_COLOUR_AUTO;
 			entry.colourGiven = colour == NPR_COLOUR_GIVEN;
+			Parse_Npr_Shadow_Colour(entry);
 			GET(RIGHT_SQUARE_TOKEN);
 			threshold.entries.push_back(entry);
 		}
@@ -254,6 +256,12 @@ void Parser::Parse_Npr_Threshold(Media *media)
 			}
 			else if(Npr_ParseSmokeOption(*this, threshold.colourAuto, threshold.smoke, "npr_threshold"))
 				{}
+			else if(Npr_TokenIs("lit"))
+			{
+				npr::LitStyle lit;
+				Parse_Npr_Lit(lit);
+				threshold.lit = lit;
+			}
 			else
 			{
 				UNGET
@@ -405,3 +413,5 @@ bool Parser::Parse_Npr_Density_Series(DENSITY_FILE *df)
 }
 
 }
+
+#include "npr/povray/parse_lit.ipp" // lit { } and npr_casts_shadow
