@@ -23,6 +23,9 @@ packages=(
   libsleef-dev libopenvdb-dev libboost-iostreams-dev
   # animation, fuzzing, plots
   ffmpeg parallel clang libclang-rt-14-dev python3 gnuplot-nox
+  # an independent OpenVDB reader/writer for the tests (import pyopenvdb with /usr/bin/python3)
+  # and OpenVDB's own tools (vdb_print)
+  python3-openvdb libopenvdb-tools
 )
 
 missing=()

@@ -14,15 +14,23 @@
 // (compile-time constants such as a skeleton's vertices) come once, the others as one array of
 // values per element. Batch and per-point entry points give the same values up to rounding.
 //
+// A function may also offer an inclusion function (IntervalFn) for the interval evaluator: given
+// an interval for every argument value, an interval holding every value the per-point entry
+// point can return for any choice of argument values inside them (the arguments are treated as
+// independent), the new intervals of its in-out arrays, and the error kinds it may raise there.
+// Without one the evaluator assumes the worst: any value, and a possible model error.
+//
 // The library is pure: no globals, no I/O. Everything a function needs beyond its arguments
 // (noise tables, error sink) comes through CallContext.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string_view>
 #include <vector>
 
 #include "hfvox/error_kind.h"
+#include "interval/interval.h"
 
 namespace hfvox::lib {
 
@@ -45,6 +53,20 @@ struct ArrayRef {
   int size;
 };
 
+// The first message of each error kind raised since clear(), kept across calls so that the
+// evaluator can say what happened (hfvox.h's Evaluator::error_message).
+struct ErrorMessages {
+  std::array<const char*, kErrorKindCount> first{};
+  void note(ErrorKind kind, const char* what) {
+    const char*& m = first[static_cast<int>(kind)];
+    if (!m && what && *what) m = what;
+  }
+  void merge(const ErrorMessages& other) {
+    for (int k = 0; k < kErrorKindCount; ++k) note(static_cast<ErrorKind>(k), other.first[k]);
+  }
+  void clear() { first.fill(nullptr); }
+};
+
 // Where a library function reports a problem at one point. The evaluator counts errors per kind
 // and remembers the first point where each happened; the function still returns a finite value.
 class CallContext {
@@ -54,6 +76,7 @@ class CallContext {
   const NoiseTables* noise_tables() const { return noise_; }
   // `what` must be a string literal (static storage): e.g. "hfConvCurve: zero-length segment".
   void raise(ErrorKind kind, const char* what) {
+    messages.note(kind, what);
     if (!raised_) {
       raised_ = true;
       kind_ = kind;
@@ -63,7 +86,9 @@ class CallContext {
   bool raised() const { return raised_; }
   ErrorKind kind() const { return kind_; }
   const char* what() const { return what_; }
-  void clear() { raised_ = false; }
+  void clear() { raised_ = false; }  // before each call; keeps `messages`
+
+  ErrorMessages messages;  // every raise() since messages.clear()
 
  private:
   const NoiseTables* noise_;
@@ -92,7 +117,13 @@ class BatchContext {
   BatchContext(const NoiseTables* noise, std::uint32_t* errors) : noise_(noise), errors_(errors) {}
   const NoiseTables& noise() const { return *noise_; }
   const NoiseTables* noise_tables() const { return noise_; }
-  void raise(int point, ErrorKind kind) { errors_[point] |= 1u << static_cast<unsigned>(kind); }
+  // `what` as for CallContext::raise: a string literal naming the function and the problem.
+  void raise(int point, ErrorKind kind, const char* what) {
+    errors_[point] |= 1u << static_cast<unsigned>(kind);
+    messages.note(kind, what);
+  }
+
+  ErrorMessages messages;  // the first message of each kind raised in this batch
 
  private:
   const NoiseTables* noise_;
@@ -106,12 +137,39 @@ using BatchFn = void (*)(const BatchArg* args, int nargs, int n, double* out, Ba
 // nullptr when they fit, else a message such as "vect must hold 3 values per vertex".
 using SizeCheck = const char* (*)(const int* sizes, int nargs);
 
+using interval::Interval;
+
+// One argument of an inclusion function: `size` intervals, one per element. For an in-out
+// array the function replaces them by the intervals of the new values.
+struct IntervalRef {
+  Interval* data;
+  int size;
+};
+
+// Where an inclusion function says which errors its per-point function may raise in the box.
+class IntervalContext {
+ public:
+  explicit IntervalContext(const NoiseTables* noise) : noise_(noise) {}
+  const NoiseTables& noise() const { return *noise_; }
+  void may_raise(ErrorKind kind) { may_raise_ |= 1u << static_cast<unsigned>(kind); }
+  std::uint32_t may_raise_bits() const { return may_raise_; }
+  void clear() { may_raise_ = 0; }
+
+ private:
+  const NoiseTables* noise_;
+  std::uint32_t may_raise_ = 0;
+};
+
+// args as for Fn (one IntervalRef per argument). Returns the interval of the result.
+using IntervalFn = Interval (*)(IntervalRef* args, int nargs, IntervalContext& ctx);
+
 struct Function {
   std::string_view name;  // lower case, as HyperFun names are case-insensitive
   std::vector<Param> params;
   Fn fn;
   SizeCheck check = nullptr;
   BatchFn batch = nullptr;  // optional; without it the evaluator calls fn once per point
+  IntervalFn interval = nullptr;  // optional; see IntervalFn
 };
 
 // Every function of the standard and attribute libraries.
