@@ -269,7 +269,7 @@ if(HFNPR_TEST_POVRAY)
   bad_scene(WithAMissingVdbFile vdb_missing.pov
     --message "vdb_missing.pov' line" --message "Parse Error: no_such.vdb: cannot find the file (grid \"density\")")
   bad_scene(WithAVdbGridNameThatIsNotThere vdb_no_such_grid.pov --make vdb_good good.vdb
-    --message "Parse Error: good.vdb: no grid named \"smoke\"; the file has \"density\" (float)")
+    --message "Parse Error: good.vdb: no grid named \"smoke\"" --message "the file has \"density\" (float)")
   bad_scene(WithAVdbGridThatIsNotFloat vdb_not_float.pov --make vdb_vec3 vector.vdb
     --message "Parse Error: vector.vdb: grid \"density\" is a vec3s grid, not a float grid")
   bad_scene(WithATruncatedVdbFile vdb_truncated.pov --make vdb_truncated cut.vdb

@@ -6,7 +6,7 @@
 // OpenVDB grid of the same samples over [-1, 1]^3 (world coordinates: no transform).
 #version 3.7;
 #ifndef (Cone_Vdb) #declare Cone_Vdb = 0; #end
-#ifndef (Cone_File) #declare Cone_File = #if (Cone_Vdb) "cone.vdb" #else "cone.df3" #end; #end
+#ifndef (Cone_File) #if (Cone_Vdb) #declare Cone_File = "cone.vdb"; #else #declare Cone_File = "cone.df3"; #end #end
 #ifndef (Cone_Interpolate) #declare Cone_Interpolate = 1; #end
 #ifndef (Cone_Crossing) #declare Cone_Crossing = 0; #end
 #ifndef (Cone_Lights) #declare Cone_Lights = 0; #end
