@@ -7,7 +7,7 @@
 // (cell c runs from centre c to centre c + 1); cell c reads samples c + stencil offset (axis_grid.h)
 // and every sample exists (background beyond the nodes). Cells cmin..cmax cover the node box
 // plus a margin of one block on each side; a cell beyond them reads only background samples
-// (the margin is >= 8 cells, the stencil reaches 2), so its density is the background.
+// (the margin is >= 4 cells, the stencil reaches 2), so its density is the background.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -28,8 +28,10 @@ using detail::BoundLevel;
 
 namespace {
 
-constexpr int kLeafLog2 = 3;                // a leaf node is 8^3 voxels: the finest block
+constexpr int kLeafLog2 = 3;                // a leaf node is 8^3 voxels
 static_assert(openvdb::FloatTree::LeafNodeType::LOG2DIM == kLeafLog2, "FloatTree leaves of 8^3 voxels");
+constexpr int kBlockLog2 = 2;               // the finest blocks: 4^3 cells, an eighth of a leaf
+                                            // (the stencil reaches 1 back and 2 on: < 4)
 constexpr long kMaxBlocks = 1L << 22;       // most blocks of the finest level
 constexpr int kCoarserLog2 = 2;             // coarser levels: blocks of 4^3 blocks
 
@@ -115,28 +117,40 @@ struct VdbCrossingFinder::Impl {
   void dilate(std::vector<Range>& ranges) const;
 };
 
-// The value range of each block's own region of block^3 samples: the leaf or the tile it lies in,
-// else the background. With leaf-sized blocks each region is exactly one of them (leaves and
-// tiles are aligned to 8); larger blocks combine whatever meets them with the background (a
-// block may lie partly outside every node).
+// The value range of each block's own region of block^3 samples. Blocks no larger than a leaf
+// lie inside one leaf or one tile (both are aligned to 8): a leaf's blocks take the range of
+// their own voxels, a tile's its value. Larger blocks combine whatever meets them with the
+// background (a block may lie partly outside every node).
 std::vector<Range> VdbCrossingFinder::Impl::ownRanges(long block) const {
   const BoundLevel& l0 = levels.front();
   const float bg = float(vol->background);
   std::vector<Range> own(std::size_t(l0.dims[0] * l0.dims[1] * l0.dims[2]), Range{bg, bg});
-  const bool exact = block == (1L << kLeafLog2);
+  constexpr long kLeaf = 1L << kLeafLog2;
+  const bool exact = block <= kLeaf;
   auto at = [&](long bx, long by, long bz) -> Range& {
     return own[std::size_t((bz * l0.dims[1] + by) * l0.dims[0] + bx)];
   };
-  auto blockOf = [&](int a, int coord) { return floorDiv(long(coord) - grid[a].cmin, block); };
+  auto blockOf = [&](int a, long coord) { return floorDiv(coord - grid[a].cmin, block); };
+  const long part = std::min(block, kLeaf);  // a leaf's voxels in parts of part^3
   const openvdb::FloatTree& tree = vol->tree();
   for (auto leaf = tree.cbeginLeaf(); leaf; ++leaf) {
     const float* data = leaf->buffer().data();
-    Range r{data[0], data[0]};
-    for (openvdb::Index n = 1; n < leaf->SIZE; ++n) r.add(Range{data[n], data[n]});
     const openvdb::Coord o = leaf->origin();
-    Range& dst = at(blockOf(0, o[0]), blockOf(1, o[1]), blockOf(2, o[2]));
-    if (exact) dst = r;
-    else dst.add(r);
+    for (long pz = 0; pz < kLeaf; pz += part)
+      for (long py = 0; py < kLeaf; py += part)
+        for (long px = 0; px < kLeaf; px += part) {
+          const float v0 = data[(px << (2 * kLeafLog2)) | (py << kLeafLog2) | pz];
+          Range r{v0, v0};
+          for (long x = px; x < px + part; ++x)
+            for (long y = py; y < py + part; ++y)
+              for (long z = pz; z < pz + part; ++z) {
+                const float v = data[(x << (2 * kLeafLog2)) | (y << kLeafLog2) | z];
+                r.add(Range{v, v});
+              }
+          Range& dst = at(blockOf(0, o[0] + px), blockOf(1, o[1] + py), blockOf(2, o[2] + pz));
+          if (exact) dst = r;
+          else dst.add(r);
+        }
   }
   auto tile = tree.cbeginValueAll();
   tile.setMaxDepth(tile.getLeafDepth() - 1);
@@ -197,8 +211,8 @@ void VdbCrossingFinder::Impl::build() {
   const openvdb::CoordBBox& box = vol->nodeBox;
   empty = box.empty();
   if (empty) return;
-  long block = 1L << kLeafLog2;
-  int log2 = kLeafLog2;
+  long block = 1L << kBlockLog2;
+  int log2 = kBlockLog2;
   long dims[3];
   for (;; block *= 2, ++log2) {
     for (int a = 0; a < 3; ++a) dims[a] = floorDiv(box.max()[a], block) - floorDiv(box.min()[a], block) + 3;
