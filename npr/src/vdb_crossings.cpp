@@ -69,46 +69,52 @@ struct VdbCrossingFinder::Impl {
     const detail::CellPolynomial& polynomial() const { return impl.poly; }
     const std::vector<BoundLevel>& levels() const { return impl.levels; }
     double density(const Vec3& p) { return vdbDensityAtIndex(acc, impl.mode, p); }
-    // The stencil spans at most two leaf-sized regions per axis: each region is read once, from
-    // its leaf's buffer, or as the one value of the tile or background it lies in.
+    // The stencil spans at most two leaf-sized regions per axis: each region is found once, as
+    // its leaf's buffer or as the one value of the tile or background it lies in (read through
+    // an index mask of 0, so that both are read alike).
     void gather(const long c[3], double S[4][4][4], double& smin, double& smax) {
       constexpr int kMask = (1 << kLeafLog2) - 1;
       const int m = impl.poly.stencil();
-      int first[3];
+      int first[3], offset[3][4], region[3][4];
       for (int a = 0; a < 3; ++a) {
         const long f = c[a] + detail::stencilOffset(impl.mode, 0);
         first[a] = int(std::clamp<long>(f, std::numeric_limits<int>::min(), std::numeric_limits<int>::max() - 4));
+        const int shift = a == 0 ? 2 * kLeafLog2 : a == 1 ? kLeafLog2 : 0;  // x-major leaf buffers
+        for (int i = 0; i < m; ++i) {
+          offset[a][i] = ((first[a] + i) & kMask) << shift;
+          region[a][i] = ((first[a] + i) & ~kMask) != (first[a] & ~kMask);
+        }
       }
-      // Per axis the stencil's runs of positions inside one region: [start, end) of 0..m.
-      int cut[3];  // the first position in the second region (m when there is none)
-      for (int a = 0; a < 3; ++a) {
-        cut[a] = m;
-        for (int i = 1; i < m; ++i)
-          if (((first[a] + i) & ~kMask) != (first[a] & ~kMask)) {
-            cut[a] = i;
-            break;
-          }
+      const float* data[8];
+      int mask[8];
+      float uniform[8];
+      for (int r = 0; r < 8; ++r) {
+        const int rx = r & 1, ry = (r >> 1) & 1, rz = r >> 2;
+        if ((rx && !region[0][m - 1]) || (ry && !region[1][m - 1]) || (rz && !region[2][m - 1])) continue;
+        const openvdb::Coord at((first[0] & ~kMask) + (rx << kLeafLog2), (first[1] & ~kMask) + (ry << kLeafLog2),
+                                (first[2] & ~kMask) + (rz << kLeafLog2));
+        const openvdb::FloatTree::LeafNodeType* leaf = acc.probeConstLeaf(at);
+        if (leaf) {
+          data[r] = leaf->buffer().data();
+          mask[r] = ~0;
+        } else {
+          uniform[r] = acc.getValue(at);
+          data[r] = &uniform[r];
+          mask[r] = 0;
+        }
       }
-      for (int rz = 0; rz < (cut[2] < m ? 2 : 1); ++rz)
-        for (int ry = 0; ry < (cut[1] < m ? 2 : 1); ++ry)
-          for (int rx = 0; rx < (cut[0] < m ? 2 : 1); ++rx) {
-            const int lo[3] = {rx ? cut[0] : 0, ry ? cut[1] : 0, rz ? cut[2] : 0};
-            const int hi[3] = {rx ? m : cut[0], ry ? m : cut[1], rz ? m : cut[2]};
-            const openvdb::Coord at(first[0] + lo[0], first[1] + lo[1], first[2] + lo[2]);
-            const openvdb::FloatTree::LeafNodeType* leaf = acc.probeConstLeaf(at);
-            const float* data = leaf ? leaf->buffer().data() : nullptr;
-            const double uniform = leaf ? 0.0 : double(acc.getValue(at));
-            for (int k = lo[2]; k < hi[2]; ++k)
-              for (int j = lo[1]; j < hi[1]; ++j)
-                for (int i = lo[0]; i < hi[0]; ++i) {
-                  const double v = data ? double(data[(((first[0] + i) & kMask) << (2 * kLeafLog2)) |
-                                                      (((first[1] + j) & kMask) << kLeafLog2) | ((first[2] + k) & kMask)])
-                                        : uniform;
-                  S[k][j][i] = v;
-                  smin = v < smin ? v : smin;
-                  smax = v > smax ? v : smax;
-                }
+      for (int k = 0; k < m; ++k)
+        for (int j = 0; j < m; ++j) {
+          const int rzy = (region[2][k] << 2) | (region[1][j] << 1);
+          const int zy = offset[2][k] | offset[1][j];
+          for (int i = 0; i < m; ++i) {
+            const int r = rzy | region[0][i];
+            const double v = double(data[r][(zy | offset[0][i]) & mask[r]]);
+            S[k][j][i] = v;
+            smin = v < smin ? v : smin;
+            smax = v > smax ? v : smax;
           }
+        }
     }
   };
 
