@@ -4,13 +4,14 @@
 // are within the tolerance), Sampled takes N midpoint samples of the lookup.
 //
 // Empty space is skipped with bounds taken from the tree's own nodes, computed once here: each
-// block of 8 x 8 x 8 cells (one leaf node's voxels) gets the min and max of the leaf, tile or
-// background values its cells' stencils read (its own leaf-sized region and, for trilinear and
-// tricubic, the neighbouring ones), and coarser blocks of 4 x 4 x 4 blocks the max of theirs.
-// The block grid covers the nodes' index box plus a margin of one block; beyond it every
-// density is the background (clamped at 0), so the ray is clipped to it. A block grid that
-// would have more than 2^22 blocks (a grid spread over a huge index range) uses blocks of
-// 16, 32, ... cells instead. Memory: 8 bytes per block, 1/64 of the leaf voxels' 512 x 4 bytes.
+// block of 4 x 4 x 4 cells (an eighth of a leaf node's voxels, as the DF3 finder's blocks) gets
+// the min and max of the leaf, tile or background values its cells' stencils read (its own
+// region and, for trilinear and tricubic, the neighbouring blocks'), and coarser blocks of
+// 4 x 4 x 4 blocks the max of theirs. The block grid covers the nodes' index box plus a margin
+// of one block; beyond it every density is the background (clamped at 0), so the ray is clipped
+// to it. A block grid that would have more than 2^22 blocks (a grid spread over a huge index
+// range) uses blocks of 8, 16, ... cells instead. Memory: 8 bytes per block, 1/32 of the leaf
+// voxels' 512 x 4 bytes.
 #ifndef NPR_VDB_CROSSING_FINDER_H
 #define NPR_VDB_CROSSING_FINDER_H
 
