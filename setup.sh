@@ -26,6 +26,8 @@ packages=(
   # an independent OpenVDB reader/writer for the tests (import pyopenvdb with /usr/bin/python3)
   # and OpenVDB's own tools (vdb_print)
   python3-openvdb libopenvdb-tools
+  # GNU time: the benchmarks' peak memory (bench/render/vdb_vs_df3.sh, bench/voxelize)
+  time
 )
 
 missing=()
