@@ -87,29 +87,50 @@ inline double firstReach(const Bernstein& p, double level, double bracketWidth,
   return -1;
 }
 
-// The maximum of the polynomial on [0,1] to within `tolerance` (branch and bound on hulls).
-inline double maxValue(const Bernstein& p, double tolerance) {
+// The maximum of the polynomial on [0,1] to within `tolerance` (branch and bound on hulls);
+// `at`, when given, receives an s where the value returned is attained (to the tolerance).
+inline double maxValue(const Bernstein& p, double tolerance, double* at = nullptr) {
   double best = p.first() > p.last() ? p.first() : p.last();
-  if (p.maxCoefficient() <= best + tolerance) return best;
-  Bernstein stack[128];
+  double where = p.first() > p.last() ? 0.0 : 1.0;
+  if (p.maxCoefficient() <= best + tolerance) {
+    if (at) *at = where;
+    return best;
+  }
+  struct Item {
+    Bernstein poly;
+    double lo, hi;
+  };
+  Item stack[128];
   int top = 0;
-  stack[top++] = p;
+  stack[top++] = {p, 0.0, 1.0};
   int budget = 1 << 12;
   while (top > 0) {
-    const Bernstein q = stack[--top];
-    const double hull = q.maxCoefficient();
+    const Item it = stack[--top];
+    const double hull = it.poly.maxCoefficient();
     if (hull <= best + tolerance) continue;
-    const double mid = q.eval(0.5);
-    if (mid > best) best = mid;
+    const double mid = it.poly.eval(0.5);
+    if (mid > best) {
+      best = mid;
+      where = 0.5 * (it.lo + it.hi);
+    }
     if (top + 2 >= 128 || --budget <= 0) {
-      best = hull > best ? hull : best;  // give the (upper) bound rather than loop on
+      if (hull > best) {  // give the (upper) bound rather than loop on
+        best = hull;
+        where = 0.5 * (it.lo + it.hi);
+      }
       continue;
     }
-    Bernstein l, r;
-    q.split(0.5, l, r);
+    Item l, r;
+    it.poly.split(0.5, l.poly, r.poly);
+    const double m = 0.5 * (it.lo + it.hi);
+    l.lo = it.lo;
+    l.hi = m;
+    r.lo = m;
+    r.hi = it.hi;
     stack[top++] = r;
     stack[top++] = l;
   }
+  if (at) *at = where;
   return best;
 }
 

@@ -16,13 +16,16 @@ struct Search {
   double t1;
   double tolT;     // depth tolerance
   double lipT;     // Lipschitz bound along the ray (per unit t), or +inf
-  double maxSeen = 0;
+  double maxSeen = 0, maxSeenAt = std::numeric_limits<double>::quiet_NaN();
   long evaluations = 0;
 
   double eval(double t) {
     const double d = f(ray.at(t));
     ++evaluations;
-    if (d > maxSeen) maxSeen = d;
+    if (d > maxSeen) {
+      maxSeen = d;
+      maxSeenAt = t;
+    }
     return d;
   }
 
@@ -94,7 +97,10 @@ CrossingResult findFunctionCrossings(const DensityFunction& f, const Ray& ray, d
     for (int i = 0; i < n && r.level < count; ++i) {
       const double t = t0 + (double(i) + 0.5) * dt;
       const double d = f(ray.at(t));
-      r.maxDensity = std::max(r.maxDensity, d);
+      if (d > r.maxDensity) {
+        r.maxDensity = d;
+        r.maxDepth = t;
+      }
       while (r.level < count && d >= T[r.level]) r.firstCrossing[std::size_t(r.level++)] = t;
     }
     return r;
@@ -142,7 +148,14 @@ CrossingResult findFunctionCrossings(const DensityFunction& f, const Ray& ray, d
     dFrom = s.eval(found);
     // d(found) may be slightly below the level after bisection: the next level starts there.
   }
+  if (opt.exactMaxDensity || opt.maxWindow > 0) {
+    // The maximum: the highest sample's neighbourhood refined (assumed unimodal there).
+    const std::size_t i = std::size_t(std::max_element(ds.begin(), ds.end()) - ds.begin());
+    double tp;
+    s.peak(ts[i == 0 ? 0 : i - 1], ts[std::min(i + 1, std::size_t(n))], tp);
+  }
   r.maxDensity = s.maxSeen;
+  r.maxDepth = s.maxSeenAt;
   return r;
 }
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "media_style_levels.h"
+
 namespace npr {
 
 Rgbft compositeOver(const Rgbft& c, const Rgbft& b) {
@@ -49,7 +51,9 @@ std::string MediaStyle::finalize() {
   strokeLevelOf.assign(1, 0);
   if (!threshold && !strokes) return "media has no npr block";
   if (threshold) {
-    std::string e = checkEntries(threshold->entries, "npr_threshold");
+    std::string e = checkThresholdLevels(*threshold);  // auto, gradual (media_style_levels.cpp)
+    if (!e.empty()) return e;
+    if (!autoPending()) e = checkEntries(threshold->entries, "npr_threshold");
     if (!e.empty()) return e;
     if (threshold->crossing.method == CrossingMethod::Sampled && threshold->crossing.samples < 1)
       return "npr_threshold: crossing sampled needs at least 1 sample, not " +
@@ -93,6 +97,8 @@ std::string MediaStyle::finalize() {
   thresholdLevelOf = threshold ? levelsOf(threshold->entries) : std::vector<int>(thresholds.size() + 1, 0);
   strokeLevelOf = strokes ? levelsOf(strokes->entries) : std::vector<int>(thresholds.size() + 1, 0);
   crossing = threshold ? threshold->crossing : CrossingOptions{};
+  crossing.maxWindow = std::max(crossing.maxWindow, blendWindow());
+  if (blendsLevels()) crossing.maxTolerance = kBlendMaxTolerance;
   static std::atomic<long> parsed{0};
   sequence = ++parsed;
   return "";

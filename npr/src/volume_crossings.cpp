@@ -162,7 +162,10 @@ CrossingResult VolumeCrossingFinder::Impl::sampled(const Ray& ray, double t0, do
   for (int i = 0; i < n; ++i) {
     const double t = t0 + (double(i) + 0.5) * dt;
     const double d = lookupDensity(*vol, mode, ray.at(t));
-    r.maxDensity = std::max(r.maxDensity, d);
+    if (d > r.maxDensity) {
+      r.maxDensity = d;
+      r.maxDepth = t;
+    }
     while (r.level < count && d >= T[r.level]) r.firstCrossing[std::size_t(r.level++)] = t;
     if (r.level == count) break;
   }
@@ -175,9 +178,19 @@ CrossingResult VolumeCrossingFinder::Impl::exact(const Ray& ray, double t0, doub
   CrossingResult r;
   const double reachTol = std::max(0.0, opt.reachTolerance);
   const bool wantMax = opt.exactMaxDensity;
+  // Windows [Tk - w, Tk + w] in which the maximum is wanted exactly (maxWindow).
+  const double window = wantMax ? 0.0 : std::max(0.0, opt.maxWindow);
+  // How exactly the maximum is wanted: blocks that cannot raise it by more than `slack` are
+  // skipped, and a cell's maximum is found to `maxTol`.
+  const double slack = std::max(0.0, opt.maxTolerance), maxTol = std::max(slack, 1e-12);
+  auto meetsWindow = [&](double lo, double hi) {  // does (lo, hi] meet a window?
+    for (int k = 0; k < count && window > 0; ++k)
+      if (hi >= T[k] - window && lo < T[k] + window) return true;
+    return false;
+  };
   // Densities are >= 0 everywhere (also outside the data), so these are reached at once.
   while (r.level < count && T[r.level] - reachTol <= 0.0) r.firstCrossing[std::size_t(r.level++)] = t0;
-  if (r.level == count && !wantMax) return r;
+  if (r.level == count && !wantMax && window == 0) return r;
 
   const double o[3] = {ray.origin.x, ray.origin.y, ray.origin.z};
   const double d[3] = {ray.direction.x, ray.direction.y, ray.direction.z};
@@ -231,28 +244,40 @@ CrossingResult VolumeCrossingFinder::Impl::exact(const Ray& ray, double t0, doub
     tNext[a] = boundary(a, c[a]);
     fixedStart[a] = false;
   }
-  double runningMax = 0;
+  double runningMax = 0, runningMaxAt = std::numeric_limits<double>::quiet_NaN();
+  auto noteValue = [&](double value, double t) {
+    if (value > runningMax) {
+      runningMax = value;
+      runningMaxAt = t;
+    }
+  };
   // Nearest is piecewise constant: the pieces are the open cell intervals along the ray, and
   // the segment's end points can belong to a cell the ray only touches there (e.g. t1 exactly
   // on a face). Looking them up as well keeps "max over [t0, t1]" closed.
   auto reachAtPoint = [&](double t) {
     if (mode != Interpolation::Nearest || r.level >= count) return;
     const double dp = lookupDensity(*vol, mode, ray.at(t));
-    runningMax = std::max(runningMax, dp);
+    noteValue(dp, t);
     while (r.level < count && dp >= T[r.level] - reachTol) r.firstCrossing[std::size_t(r.level++)] = t;
   };
   auto finish = [&]() {
     reachAtPoint(tb);
-    r.maxDensity = std::max(r.maxDensity, runningMax);
+    if (runningMax > r.maxDensity) {
+      r.maxDensity = runningMax;
+      r.maxDepth = runningMaxAt;
+    }
     return r;
   };
   reachAtPoint(ta);
   auto skippable = [&](double bound) {
-    if (r.level < count) {
-      if (bound >= T[r.level] - reachTol) return false;
-      return !wantMax || bound <= runningMax;
-    }
-    return bound <= runningMax;  // only searching for the maximum now
+    if (r.level < count && bound >= T[r.level] - reachTol) return false;
+    if (window > 0) return !(bound > runningMax + slack && meetsWindow(runningMax, bound));
+    if (r.level < count) return !wantMax || bound <= runningMax + slack;
+    return bound <= runningMax + slack;  // only searching for the maximum now
+  };
+  // Nothing left to find: every level reached and the maximum above the last window.
+  auto done = [&]() {
+    return r.level == count && !wantMax && (window == 0 || runningMax >= T[count - 1] + window);
   };
 
   const std::size_t nx = std::size_t(grid[0].n), ny = std::size_t(grid[1].n);
@@ -380,9 +405,13 @@ CrossingResult VolumeCrossingFinder::Impl::exact(const Ray& ray, double t0, doub
               for (int qx = 0; qx <= p; ++qx)
                 poly.b[qx + qy + qz] += productWeight[qx][qy][qz] * Tq[qz][qy][qx];
         }
-        runningMax = std::max(runningMax, std::max(poly.first(), poly.last()));
-        if (wantMax && poly.maxCoefficient() > runningMax)
-          runningMax = std::max(runningMax, detail::maxValue(poly, 1e-12));
+        noteValue(poly.first(), tc);
+        noteValue(poly.last(), tn);
+        if (poly.maxCoefficient() > runningMax + slack && (wantMax || meetsWindow(runningMax, poly.maxCoefficient()))) {
+          double sMax = 0;
+          const double vMax = detail::maxValue(poly, maxTol, &sMax);
+          noteValue(vMax, tc + sMax * (tn - tc));
+        }
 
         // ---- first reach of each pending level inside this cell ----
         const double len = tn - tc;
@@ -398,7 +427,7 @@ CrossingResult VolumeCrossingFinder::Impl::exact(const Ray& ray, double t0, doub
           if (s < 0) break;
           const double sAbs = sStart + (1.0 - sStart) * s;
           r.firstCrossing[std::size_t(r.level++)] = tc + sAbs * len;
-          runningMax = std::max(runningMax, cur.eval(s));
+          noteValue(cur.eval(s), tc + sAbs * len);
           if (s > 0) {
             Bernstein left, right;
             cur.split(s, left, right);
@@ -406,7 +435,7 @@ CrossingResult VolumeCrossingFinder::Impl::exact(const Ray& ray, double t0, doub
             sStart = sAbs;
           }
         }
-        if (r.level == count && !wantMax) break;
+        if (done()) break;
       }
     }
     if (tn >= tb) break;

@@ -16,3 +16,4 @@ hfnpr_gtests(npr_volume_tests "npr.volume." npr unit)
 
 add_subdirectory(strokes)
 add_subdirectory(media)
+add_subdirectory(levels)

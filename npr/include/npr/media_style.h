@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "npr/auto_thresholds.h"
 #include "npr/stroke_style.h"
 #include "npr/threshold_crossings.h"
 
@@ -40,12 +41,29 @@ struct ThresholdOutline {
   float width = 1.0f;  // pixels, > 0
 };
 
+// How a level border is drawn: a step at the pixel's centre ray (hard, the thesis's look) or
+// the share of the pixel each level covers (smooth; level_blend.h).
+enum class EdgeMode { Hard, Smooth };
+
+// npr_threshold's `auto N [method M] [colours C1, ..., Cm]`: N thresholds chosen from the
+// density before tracing (auto_thresholds.h), coloured along the given colours.
+struct AutoLevels {
+  int count = 0;
+  AutoMethod method = AutoMethod::Volume;
+  std::vector<Rgbft> colours;  // none: rgb 0.25 to rgb 1; one: every level; more: a ramp through them
+  bool chosen = false;         // the entries hold the chosen thresholds
+  std::string where;           // "scene.pov line 12": the block, for the messages
+};
+
 // npr_threshold { [T1 colour1] ... [Tn colourn]  crossing exact | crossing sampled N
-//                 outline C width W }
+//                 outline C width W  edges hard|smooth  gradual W  auto N ... }
 struct ThresholdStyle {
   std::vector<ThresholdEntry> entries;  // strictly increasing thresholds
   CrossingOptions crossing;             // exact (default) or sampled N
   std::optional<ThresholdOutline> outline;
+  EdgeMode edges = EdgeMode::Hard;
+  double gradual = 0;                   // density width of each level's colour ramp
+  std::optional<AutoLevels> automatic;  // entries chosen before tracing
 };
 
 struct StrokeEntry {
@@ -58,6 +76,9 @@ struct StrokeMediaStyle {
   std::vector<StrokeEntry> entries;  // strictly increasing thresholds
   StrokeStyle style;                 // spacing, keep, seed, ...; levels filled by finalize()
 };
+
+// How exactly blended levels need a ray's maximum density in the style's windows.
+constexpr double kBlendMaxTolerance = 1e-6;
 
 struct MediaStyle {
   std::optional<ThresholdStyle> threshold;
@@ -76,6 +97,21 @@ struct MediaStyle {
   // kMaxThresholdLevels in all, stroke widths > 0, spacing >= 1, keep in [0,1]) and builds the
   // merged list. Returns "" when usable, else a message naming the block, entry and value.
   std::string finalize();
+
+  // npr_threshold's smooth edges and gradual levels (media_style_levels.cpp): the colours
+  // blend levels, from each ray's maximum density, which the search finds exactly within
+  // blendWindow() of a threshold (CrossingOptions::maxWindow): half the gradual width, plus
+  // for smooth edges smoothWindow(), a quarter of the narrowest gap between thresholds (from 0
+  // to the first included), within which most pixels' own spread stays (steeper ones refine
+  // their maximum near the highest density found).
+  bool blendsLevels() const { return threshold && (threshold->edges == EdgeMode::Smooth || threshold->gradual > 0); }
+  double blendWindow() const;
+  double smoothWindow() const;
+  // An `auto` block whose thresholds are still to be chosen.
+  bool autoPending() const { return threshold && threshold->automatic && !threshold->automatic->chosen; }
+  // Gives an `auto` block its thresholds: entries coloured along its colours, then finalize()
+  // again (keeping the sequence). Returns "" or the message of the first check that fails.
+  std::string chooseAutoThresholds(const std::vector<double>& chosen);
 
   // The npr_threshold level for a merged level reached (0 = none).
   int thresholdLevel(int mergedLevel) const { return thresholdLevelOf.at(mergedLevel); }

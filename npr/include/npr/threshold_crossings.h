@@ -62,6 +62,16 @@ struct CrossingOptions {
   // Exact: also find the exact maximum density along the whole segment (slower: the search
   // then cannot stop once the highest level is reached). Off: maxDensity is a lower bound.
   bool exactMaxDensity = false;
+  // Exact, without exactMaxDensity: the maximum density exactly (to the tolerance) where it
+  // lies within maxWindow of a threshold, i.e. in [Tk - w, Tk + w] for some k; a maximum
+  // outside every window is reported as a lower bound lying in the same gap between windows
+  // as the true maximum (blocks whose bound stays in that gap are skipped). 0: off. Costs
+  // little more than the level search when the windows are narrow. Function crossings treat
+  // a window > 0 as exactMaxDensity.
+  double maxWindow = 0;
+  // exactMaxDensity or maxWindow: the maximum found to within this density (0: to 1e-12, as
+  // exactly as rounding allows); a coarser one lets the search skip more.
+  double maxTolerance = 0;
 };
 
 struct CrossingResult {
@@ -73,6 +83,8 @@ struct CrossingResult {
   // else the largest value the search evaluated (a lower bound of the true maximum; the
   // maximum sample value in Sampled mode). 0 for an empty segment.
   double maxDensity = 0;
+  // The depth t where maxDensity was found; NaN when no density above 0 was seen.
+  double maxDepth = std::numeric_limits<double>::quiet_NaN();
   CrossingResult() { firstCrossing.fill(std::numeric_limits<double>::infinity()); }
 };
 
@@ -122,6 +134,9 @@ class VolumeCrossingFinder {
 //    sample spacing may be missed;
 //  - each first crossing is bracketed by a sample below and one at/above the threshold and
 //    refined by bisection to tolerance * (t1 - t0) (assuming d is continuous there).
+//  - with options.exactMaxDensity, the highest sample's neighbourhood is refined by golden-
+//    section search for the maximum density (a maximum narrower than the sample spacing away
+//    from the highest sample may be missed, as above).
 // Exact/Sampled in options.method: Sampled gives the plain N midpoint samples as for volumes.
 CrossingResult findFunctionCrossings(const DensityFunction& f, const Ray& ray, double t0,
                                      double t1, const double* thresholds, int count,
