@@ -4,10 +4,13 @@
 
 #include <cstdio>
 #include <fstream>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "command.h"
+#include "npr/auto_thresholds.h"
 #include "npr/df3.h"
 #include "options.h"
 #include "volume/vdb_file.h"
@@ -17,10 +20,28 @@ namespace hfvox::cli {
 namespace {
 
 const char* kHelp =
-    "usage: hfvox info FILE...\n\n"
+    "usage: hfvox info FILE... [--levels N [--method volume|otsu]]\n\n"
     "Prints each volume file's kind, header, size and density statistics: stock DF3, extended DF3\n"
     "(shared/formats/df3-extended.md) or OpenVDB. A damaged file gets a message saying what is\n"
-    "wrong with it and the exit code 1.\n";
+    "wrong with it and the exit code 1.\n\n"
+    "  --levels N       also N density thresholds chosen from a DF3 file's samples, the numbers\n"
+    "                   POV-Ray's npr_threshold { auto N method M } chooses for it (1..32)\n"
+    "  --method M       volume (default): equal shares of the occupied samples (density > 0);\n"
+    "                   otsu: multi-level Otsu on their histogram\n";
+
+// --levels N --method M: what npr_threshold's auto chooses for the file (npr/auto_thresholds.h).
+struct LevelsRequest {
+  int count = 0;  // 0: not asked for
+  npr::AutoMethod method = npr::AutoMethod::Volume;
+};
+
+void print_levels(const std::string& path, const npr::Volume& v, const LevelsRequest& levels) {
+  npr::DensityHistogram h;
+  for (std::size_t n = 0; n < v.sampleCount(); ++n) h.add(v.density(n));
+  const npr::AutoThresholds t = npr::chooseThresholds(levels.method, h, levels.count);
+  if (!t.error.empty()) throw std::runtime_error(path + ": " + t.error);
+  std::printf("  levels      %s\n", npr::describeThresholds(levels.method, t.thresholds, h.occupied()).c_str());
+}
 
 const char* type_text(npr::SampleType t, npr::Df3Kind k) {
   switch (t) {
@@ -32,7 +53,7 @@ const char* type_text(npr::SampleType t, npr::Df3Kind k) {
   return "?";
 }
 
-void print_df3(const std::string& path, const std::vector<char>& head, std::uint64_t size) {
+void print_df3(const std::string& path, const std::vector<char>& head, std::uint64_t size, const LevelsRequest& levels) {
   const npr::Df3Header h = npr::readDf3Header(head.data(), head.size(), size, path);
   const npr::Df3Format& f = h.format;
   const bool stock = f.kind == npr::Df3Kind::Stock;
@@ -58,6 +79,7 @@ void print_df3(const std::string& path, const std::vector<char>& head, std::uint
               100.0 * double(s.zeros) / double(s.samples), static_cast<unsigned long long>(s.ones));
   if (s.outside_unit) std::printf(", outside [0,1]: %llu", static_cast<unsigned long long>(s.outside_unit));
   std::printf("\n");
+  if (levels.count > 0) print_levels(path, v, levels);
 }
 
 void print_vdb(const std::string& path, std::uint64_t size) {
@@ -79,15 +101,33 @@ void print_vdb(const std::string& path, std::uint64_t size) {
 
 int run_info(const std::vector<std::string>& args) {
   std::vector<std::string> files;
-  for (const std::string& a : args) {
+  LevelsRequest levels;
+  bool methodGiven = false;
+  ArgReader r(args);
+  while (!r.done()) {
+    const std::string a = r.next();
     if (a == "--help" || a == "-h") {
       std::printf("%s", kHelp);
       return 0;
     }
-    if (a.rfind("-", 0) == 0 && a.size() > 1) throw UsageError("unknown option '" + a + "'");
-    files.push_back(a);
+    if (a == "--levels") {
+      levels.count = int(parse_int(r.value(a), "--levels", 1, 32));
+    } else if (a == "--method") {
+      const std::string m = r.value(a);
+      const std::optional<npr::AutoMethod> method = npr::autoMethodFromName(m);
+      if (m == "view")
+        throw UsageError("--method view needs a camera: it is POV-Ray's npr_threshold { auto N method view }");
+      if (!method) throw UsageError("unknown --method '" + m + "' (volume or otsu)");
+      levels.method = *method;
+      methodGiven = true;
+    } else if (a.rfind("-", 0) == 0 && a.size() > 1) {
+      throw UsageError("unknown option '" + a + "'");
+    } else {
+      files.push_back(a);
+    }
   }
   if (files.empty()) throw UsageError("no file given");
+  if (methodGiven && levels.count == 0) throw UsageError("--method chooses how --levels N finds its thresholds; give --levels N");
   int rc = 0;
   for (const std::string& path : files) {
     try {
@@ -98,10 +138,13 @@ int run_info(const std::vector<std::string>& args) {
       std::vector<char> head(4096 + 64);
       in.read(head.data(), std::streamsize(head.size()));
       head.resize(static_cast<std::size_t>(in.gcount()));
-      if (volume::looks_like_vdb(head.data(), head.size()))
+      if (volume::looks_like_vdb(head.data(), head.size())) {
+        if (levels.count > 0)
+          throw std::runtime_error(path + ": --levels reads the samples of DF3 files, not OpenVDB grids");
         print_vdb(path, std::uint64_t(st.st_size));
-      else
-        print_df3(path, head, std::uint64_t(st.st_size));
+      } else {
+        print_df3(path, head, std::uint64_t(st.st_size), levels);
+      }
     } catch (const std::exception& e) {
       std::fflush(stdout);
       std::fprintf(stderr, "hfvox info: %s\n", e.what());
