@@ -9,16 +9,22 @@
 // reaches, composited over what lies behind. Media without npr blocks never get here beyond
 // one pointer test per media in ComputeMedia.
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "backend/math/matrices.h"
 #include "backend/pattern/warps.h"
 
 #include "npr/frame_record.h"
+#include "npr/level_blend.h"
+#include "npr/local_maximum.h"
 #include "npr/media_style.h"
+#include "npr/pixel_footprint.h"
 #include "npr/threshold_crossings.h"
 
 namespace pov
@@ -59,30 +65,89 @@ class NprMediaBinding
 
 		npr::CrossingResult Find(const npr::MediaStyle& style, const Ray& ray, DBL depth, TraceThreadData *td) const
 		{
+			return Search(ray, 0.0, depth, &style.thresholds[0], (int)style.thresholds.size(), style.crossing, td);
+		}
+
+		// The largest density within `voxels` voxels of depth t along the ray, from a few samples
+		// (npr/local_maximum.h; a density file only, else `found` itself).
+		npr::CrossingResult MaxNear(const Ray& ray, DBL depth, double voxels, const npr::CrossingResult& found) const
+		{
+			if(!finder)
+				return found;
+			const npr::Ray r = CubeRay(ray);
+			const npr::Volume& v = finder->volume();
+			const double cells = std::max(v.nx(), std::max(v.ny(), v.nz()));
+			const double length = std::sqrt(r.direction.x * r.direction.x + r.direction.y * r.direction.y + r.direction.z * r.direction.z);
+			if(!(length > 0.0))
+				return found;
+			struct Voxels : npr::DensityFunction
+			{
+				const npr::VolumeCrossingFinder& finder;
+				explicit Voxels(const npr::VolumeCrossingFinder& f) : finder(f) {}
+				double operator()(const npr::Vec3& p) const { return finder.density(p); }
+			} density(*finder);
+			const npr::LocalMaximum m = npr::maximumNear(density, r, found.maxDepth, found.maxDensity, voxels / (cells * length), 0.0, depth);
+			npr::CrossingResult out = found;
+			out.maxDensity = m.density;
+			out.maxDepth = m.depth;
+			return out;
+		}
+
+		// The largest density along the ray's segment [t0, t1] (auto thresholds, method view).
+		double MaxDensity(const Ray& ray, DBL t0, DBL t1, TraceThreadData *td) const
+		{
+			const double above = std::numeric_limits<double>::max();
+			npr::CrossingOptions exact;
+			exact.exactMaxDensity = true;
+			return Search(ray, t0, t1, &above, 1, exact, td).maxDensity;
+		}
+
+		// The density at a point of the scene, as the rays see it.
+		double Density(const npr::Vec3& p, TraceThreadData *td) const
+		{
 			if(finder)
 			{
-				// Map the ray into the file's unit cube through the density's transformations; the
-				// map is affine, so the ray parameter t is the same on both sides.
-				npr::Ray r;
-				VECTOR p0, p1;
-				Assign_Vector(p0, ray.Origin);
-				VAdd(p1, ray.Origin, ray.Direction);
-				Npr_Warp(p0, warps);
-				Npr_Warp(p1, warps);
-				r.origin = npr::Vec3{p0[X], p0[Y], p0[Z]};
-				r.direction = npr::Vec3{p1[X] - p0[X], p1[Y] - p0[Y], p1[Z] - p0[Z]};
-				return finder->find(r, 0.0, depth, &style.thresholds[0], (int)style.thresholds.size(), style.crossing);
+				VECTOR q;
+				Make_Vector(q, p.x, p.y, p.z);
+				Npr_Warp(q, warps);
+				return finder->density(npr::Vec3{q[X], q[Y], q[Z]});
 			}
-			NprPigmentDensity f(density, td);
-			npr::Ray r;
-			r.origin = npr::Vec3{ray.Origin[X], ray.Origin[Y], ray.Origin[Z]};
-			r.direction = npr::Vec3{ray.Direction[X], ray.Direction[Y], ray.Direction[Z]};
-			return npr::findFunctionCrossings(f, r, 0.0, depth, &style.thresholds[0], (int)style.thresholds.size(), style.crossing);
+			return NprPigmentDensity(density, td)(p);
 		}
+
+		// The density file's samples when rays search them exactly, else NULL.
+		const npr::Volume *Voxels() const { return finder ? &finder->volume() : NULL; }
 
 		bool IsExact() const { return (bool)finder; }
 
 	private:
+		npr::CrossingResult Search(const Ray& ray, DBL t0, DBL t1, const double *thresholds, int count,
+		                           const npr::CrossingOptions& options, TraceThreadData *td) const
+		{
+			if(finder)
+				return finder->find(CubeRay(ray), t0, t1, thresholds, count, options);
+			NprPigmentDensity f(density, td);
+			npr::Ray r;
+			r.origin = npr::Vec3{ray.Origin[X], ray.Origin[Y], ray.Origin[Z]};
+			r.direction = npr::Vec3{ray.Direction[X], ray.Direction[Y], ray.Direction[Z]};
+			return npr::findFunctionCrossings(f, r, t0, t1, thresholds, count, options);
+		}
+
+		// The ray in the file's unit cube, through the density's transformations; the map is
+		// affine, so the ray parameter t is the same on both sides.
+		npr::Ray CubeRay(const Ray& ray) const
+		{
+			npr::Ray r;
+			VECTOR p0, p1;
+			Assign_Vector(p0, ray.Origin);
+			VAdd(p1, ray.Origin, ray.Direction);
+			Npr_Warp(p0, warps);
+			Npr_Warp(p1, warps);
+			r.origin = npr::Vec3{p0[X], p0[Y], p0[Z]};
+			r.direction = npr::Vec3{p1[X] - p0[X], p1[Y] - p0[Y], p1[Z] - p0[Z]};
+			return r;
+		}
+
 		std::unique_ptr<npr::VolumeCrossingFinder> finder;
 		const WARP *warps = NULL;
 		const PIGMENT *density = NULL;
@@ -189,6 +254,76 @@ static inline bool Npr_AnyNprMedia(const MediaVector& medias)
 	return false;
 }
 
+// How fast the density changes from this pixel to the next around the ray's maximum density:
+// from the maximum to the neighbouring pixels' camera rays at its depth (false for rays that
+// are not the camera ray continued, and without a maximum).
+static bool Npr_PixelSlope(const NprMediaBinding& binding, const Ray& ray, const npr::CrossingResult& found,
+                           npr::PixelSlope& slope, TraceThreadData *td)
+{
+	if(!td->Npr_FootprintValid || !(found.maxDensity > 0.0) || !std::isfinite(found.maxDepth))
+		return false;
+	const npr::Ray r{npr::Vec3{ray.Origin[X], ray.Origin[Y], ray.Origin[Z]},
+	                 npr::Vec3{ray.Direction[X], ray.Direction[Y], ray.Direction[Z]}};
+	const npr::Vec3 p = r.at(found.maxDepth);
+	const std::optional<npr::PixelOffsets> o = npr::offsetsAt(td->Npr_Footprint, r, p);
+	if(!o)
+		return false;
+	slope.dx = binding.Density(p + o->right, td) - found.maxDensity;
+	slope.dy = binding.Density(p + o->below, td) - found.maxDensity;
+	return true;
+}
+
+// npr_threshold's smooth edges and gradual levels (level_blend.h): the ray's colour mixes the
+// level colours over `colour` by the share of the pixel each covers, from the ray's maximum
+// density and, for smooth edges, its slope to the neighbouring pixels. The search found the
+// maximum exactly within the style's window of each threshold; where the slope spreads the
+// pixel wider than that and the maximum lies outside the window, the maximum is refined within
+// one and a half voxels of the highest density found (not searched again along the whole
+// ray: an estimate, for the steepest borders only). Rays that are not the camera ray continued keep a
+// hard border.
+static void Npr_BlendLevels(const NprMediaBinding& binding, const npr::MediaStyle& style, const Ray& ray, DBL depth,
+                            npr::CrossingResult found, Colour& colour, TraceThreadData *td)
+{
+	const npr::ThresholdStyle& levels = *style.threshold;
+	npr::PixelSlope slope;
+	bool sloped = levels.edges == npr::EdgeMode::Smooth && Npr_PixelSlope(binding, ray, found, slope, td);
+	if(sloped)
+	{
+		const double spread = 0.5 * (std::fabs(slope.dx) + std::fabs(slope.dy));
+		bool exact = false;
+		for(size_t k = 0; k < style.thresholds.size(); k++)
+			exact = exact || std::fabs(found.maxDensity - style.thresholds[k]) <= style.crossing.maxWindow;
+		if(spread > style.smoothWindow() && !exact)
+		{
+			found = binding.MaxNear(ray, depth, 1.5, found);
+			sloped = Npr_PixelSlope(binding, ray, found, slope, td);
+		}
+	}
+	npr::Rgbft behind;
+	behind.red = colour.red(); behind.green = colour.green(); behind.blue = colour.blue();
+	behind.filter = colour.filter(); behind.transmit = colour.transm();
+	npr::Rgbft out;
+	if(!sloped && levels.gradual == 0.0)
+	{
+		const int level = style.thresholdLevel(found.level); // a step, as with edges hard
+		if(level == 0)
+			return;
+		out = npr::compositeOver(levels.entries[level - 1].colour, behind);
+	}
+	else
+	{
+		const int n = (int)levels.entries.size();
+		double thresholds[npr::kMaxThresholdLevels];
+		for(int k = 0; k < n; k++)
+			thresholds[k] = levels.entries[k].threshold;
+		const npr::LevelWeights w = npr::levelWeights(found.maxDensity, sloped ? &slope : NULL, thresholds, n, levels.gradual);
+		if(w.weight[0] == 1.0)
+			return;
+		out = npr::blendLevels(w, levels.entries, behind);
+	}
+	colour = Colour(out.red, out.green, out.blue, out.filter, out.transmit);
+}
+
 // The npr media of `medias` along the ray's segment [0, isect.Depth]: each composites the
 // colour of the deepest level its ray reaches over `colour` (what lies behind), and a pixel's
 // centre ray records its levels when the frame has a stroke pass. Shadow rays pass npr media
@@ -204,12 +339,16 @@ static void Npr_ComputeMedia(const MediaVector& medias, const Ray& ray, const In
 		if(!media.Npr_Style || !media.Npr_Binding)
 			continue;
 		const npr::MediaStyle& style = *media.Npr_Style;
+		if(style.thresholds.empty())
+			continue; // an auto block left without thresholds (the parser refuses that)
 		const npr::CrossingResult found = media.Npr_Binding->Find(style, ray, isect.Depth, td);
 		// The centre ray of a pixel leaves its levels for the frame pass (strokes).
 		if(found.level > 0 && td->Npr_RecordPixel && td->Npr_Frame != NULL)
 			td->Npr_Frame->record(&style, td->Npr_PixelX, td->Npr_PixelY, found);
 		const int level = style.threshold ? style.thresholdLevel(found.level) : 0;
-		if(level > 0)
+		if(style.blendsLevels())
+			Npr_BlendLevels(*media.Npr_Binding, style, ray, isect.Depth, found, colour, td);
+		else if(level > 0)
 		{
 			npr::Rgbft behind;
 			behind.red = colour.red(); behind.green = colour.green(); behind.blue = colour.blue();

@@ -9,6 +9,11 @@
 //     crossing exact               (default) every level found, depths to 1e-7 of the segment
 //     crossing sampled N           N evenly spaced samples per segment (the thesis's search)
 //     outline C width W            a line of colour C, W pixels wide, where the level changes
+//     edges hard|smooth            a level border as a step (default) or shared by coverage
+//     gradual W                    each level's colour ramps in over [T - W/2, T + W/2] (0)
+//     auto N                       N thresholds chosen before tracing, instead of entries,
+//       method volume|otsu|view      by equal volume (default), Otsu, or equal view areas,
+//       colours C1, ..., Cm          coloured along C1..Cm (default rgb 0.25 to rgb 1)
 //   }
 //
 //   npr_strokes {
@@ -27,12 +32,18 @@
 //                                off: the nearest key. Only those keys are read.
 //
 // The keywords inside the blocks (crossing, exact, sampled, keep, coherent, bend,
-// close_bottom) are read as words, not reserved, so scenes that use them as identifiers
-// elsewhere keep working; width, spacing and seed are POV-Ray's own reserved words (seed a
-// float function), matched by their spelling too.
+// close_bottom, edges, hard, gradual, auto, otsu, view, colours) are read as words, not
+// reserved, so scenes that use them as identifiers elsewhere keep working; width, spacing,
+// seed, smooth, method and volume are POV-Ray's own reserved words (seed a float function),
+// matched by their spelling too.
 
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "npr/media_style.h"
 #include "npr/df3.h"
@@ -40,6 +51,10 @@
 
 namespace pov
 {
+
+// auto_thresholds.ipp (compiled in media.cpp): chooses the thresholds of every pending `auto`
+// block of the scene's media; the lines to print go into `report`; returns "" or the error.
+std::string Npr_ChooseAutoThresholds(SceneData& scene, TraceThreadData *td, std::vector<std::string>& report);
 
 // True when the current token is the word `word` (whatever the tokenizer made of it).
 bool Parser::Npr_TokenIs(const char *word)
@@ -112,7 +127,7 @@ void Parser::Parse_Npr_Threshold(Media *media)
 				outline.width = (float)Parse_Float();
 				threshold.outline = outline;
 			}
-			else
+			else if(!Npr_Parse_Threshold_Levels(threshold))
 			{
 				UNGET
 				EXIT
@@ -125,6 +140,88 @@ void Parser::Parse_Npr_Threshold(Media *media)
 	Npr_FinishStyle(media, style);
 	if(threshold.outline)
 		sceneData->Npr_FramePass = true; // the outline is drawn after all pixels are traced
+	if(threshold.edges == npr::EdgeMode::Smooth)
+		sceneData->Npr_PixelFootprint = true; // camera rays of the neighbouring pixels
+	if(threshold.automatic)
+		sceneData->Npr_AutoThresholds = true; // chosen once the scene is parsed
+}
+
+// npr_threshold's edges, gradual and auto (with method and colours) keywords: true when the
+// current token was one of them (and its values are read).
+bool Parser::Npr_Parse_Threshold_Levels(npr::ThresholdStyle& threshold)
+{
+	if(Npr_TokenIs("edges"))
+	{
+		Get_Token();
+		if(Npr_TokenIs("hard"))
+			threshold.edges = npr::EdgeMode::Hard;
+		else if(Npr_TokenIs("smooth"))
+			threshold.edges = npr::EdgeMode::Smooth;
+		else
+			Error("npr_threshold: edges must be 'hard' or 'smooth', not '%s'", Token.Token_String != NULL ? Token.Token_String : "?");
+	}
+	else if(Npr_TokenIs("gradual"))
+		threshold.gradual = Parse_Float();
+	else if(Npr_TokenIs("auto"))
+	{
+		const DBL n = Parse_Float();
+		if(!(n >= 1.0 && n <= npr::kMaxThresholdLevels) || n != floor(n))
+			Error("npr_threshold: auto needs a whole number of levels from 1 to %d, not %g", npr::kMaxThresholdLevels, n);
+		npr::AutoLevels levels = threshold.automatic ? *threshold.automatic : npr::AutoLevels();
+		levels.count = (int)n;
+		char where[512];
+		std::snprintf(where, sizeof where, "%s line %d", UCS2toASCIIString(Token.FileHandle->name()).c_str(), (int)Token.Token_File_Pos.lineno);
+		levels.where = where;
+		threshold.automatic = levels;
+	}
+	else if(Npr_TokenIs("method"))
+	{
+		if(!threshold.automatic)
+			Error("npr_threshold: 'method' chooses how 'auto N' finds its thresholds; give 'auto N' first");
+		Get_Token();
+		const std::string name = Token.Token_String != NULL ? Token.Token_String : "";
+		const std::optional<npr::AutoMethod> method = npr::autoMethodFromName(name);
+		if(!method)
+			Error("npr_threshold: unknown auto method '%s': use volume, otsu or view", name.c_str());
+		threshold.automatic->method = *method;
+	}
+	else if(Npr_TokenIs("colours"))
+	{
+		if(!threshold.automatic)
+			Error("npr_threshold: 'colours' colour the levels of 'auto N'; give 'auto N' first");
+		threshold.automatic->colours.clear();
+		for(;;)
+		{
+			threshold.automatic->colours.push_back(Npr_ParseColour());
+			Get_Token();
+			if(Token.Token_Id != COMMA_TOKEN)
+			{
+				Unget_Token();
+				break;
+			}
+		}
+	}
+	else
+		return false;
+	return true;
+}
+
+// Once the scene is parsed (camera and containers known): the thresholds of every `auto`
+// block, printed for the user to copy (npr/include/npr/povray/auto_thresholds.ipp).
+void Parser::Npr_Choose_Auto_Thresholds()
+{
+	if(!sceneData->Npr_AutoThresholds)
+		return;
+	std::vector<std::string> report;
+	const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+	const std::string error = Npr_ChooseAutoThresholds(*sceneData, GetParserDataPtr(), report);
+	if(std::getenv("HFNPR_STATS") != NULL) // for the benchmarks
+		std::fprintf(stderr, "hfnpr: auto thresholds %.3f ms\n",
+		             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+	for(size_t i = 0; i < report.size(); i++)
+		Debug_Info("%s\n", report[i].c_str());
+	if(!error.empty())
+		Error("%s", error.c_str());
 }
 
 void Parser::Parse_Npr_Strokes(Media *media)
