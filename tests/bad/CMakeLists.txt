@@ -216,6 +216,26 @@ if(HFNPR_TEST_POVRAY)
     --message "strokes_without_entries.pov' line" --message "npr_strokes needs at least one [threshold colour] entry")
   bad_scene(WithNprThresholdWithoutEntries threshold_without_entries.pov
     --message "threshold_without_entries.pov' line" --message "Parse Error: npr_threshold needs at")
+  # npr_threshold's auto, gradual and edges (issue 15)
+  bad_scene(WithAutoOfZeroLevels auto_zero.pov
+    --message "auto_zero.pov' line" --message "npr_threshold: auto needs a whole number of levels from 1 to 32, not 0")
+  bad_scene(WithAutoAbove32Levels auto_above_32.pov
+    --message "auto_above_32.pov' line" --message "npr_threshold: auto needs a whole number of levels from 1 to 32, not 33")
+  bad_scene(WithAutoAndEntries auto_with_entries.pov
+    --message "auto_with_entries.pov' line" --message "npr_threshold: auto 3 chooses the thresholds itself and cannot be combined with [threshold colour] entries")
+  bad_scene(WithAnUnknownAutoMethod unknown_auto_method.pov
+    --message "unknown_auto_method.pov' line" --message "npr_threshold: unknown auto method 'median': use volume, otsu or view")
+  bad_scene(WithAGradualBelowZero gradual_negative.pov
+    --message "gradual_negative.pov' line" --message "npr_threshold: gradual must be 0 or more, not -0.1")
+  bad_scene(WithAGradualWiderThanTheGapOfTwoThresholds gradual_wider_than_gap.pov
+    --message "gradual_wider_than_gap.pov' line"
+    --message "npr_threshold: gradual 0.4 is wider than the gap between thresholds 0.2 and 0.5 (entries 1 and 2)")
+  bad_scene(WithAGradualTooWideForTheThresholdsAutoChose gradual_too_wide_for_auto.pov
+    --message "gradual_too_wide_for_auto.pov line 6: npr_threshold: gradual 0.5 is" --message "(auto 5 method volume: ")
+  bad_scene(WithUnknownEdges unknown_edges.pov
+    --message "unknown_edges.pov' line" --message "npr_threshold: edges must be 'hard' or 'smooth', not 'soft'")
+  bad_scene(WithAutoViewThroughAFisheyeCamera auto_view_fisheye.pov
+    --message "auto_view_fisheye.pov line 6: npr_threshold auto method view needs a perspective or orthographic camera")
   bad_scene(WithADamagedExtendedDf3 damaged_df3.pov --make ext_truncated damaged.df3
     --message "Parse Error: damaged.df3: too few samples: 8 x 8 x 8 Float samples need 2048 bytes of data, the file has 102")
   bad_scene(WithGarbageInATextDf3 garbage_df3.pov --make text_garbage garbage.df3

@@ -132,3 +132,55 @@ add_test(NAME threshold.outline_lies_on_the_level_boundaries
           ${CMAKE_CURRENT_SOURCE_DIR}/strokes_cone.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
           $<TARGET_FILE:imgdark> ${CONE_SCENES} ${POVRAY_TEST_OUT}/outline_cone)
 set_tests_properties(threshold.outline_lies_on_the_level_boundaries PROPERTIES LABELS "povray;threshold")
+
+# npr_threshold's smooth edges, gradual levels and auto thresholds (issue 15), on the cone.
+add_test(NAME threshold.smooth_edges_at_one_ray_per_pixel_have_a_quarter_of_the_hard_border_error
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smooth_border_error.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
+          $<TARGET_FILE:cone_border_error> ${CONE_SCENES} ${POVRAY_TEST_OUT}/smooth_border)
+add_test(NAME threshold.smooth_and_gradual_levels_with_auto_view_are_the_same_at_one_and_three_threads
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/same_picture.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
+          $<TARGET_FILE:imgcmp> ${CONE_SCENES}/cone_levels.pov ${POVRAY_TEST_OUT}/smooth_threads
+          "+WT1 Declare=Cone_Edges=1 Declare=Cone_Gradual=0.05 Declare=Cone_Auto=3 Declare=Cone_Method=2"
+          "+WT3 Declare=Cone_Edges=1 Declare=Cone_Gradual=0.05 Declare=Cone_Auto=3 Declare=Cone_Method=2")
+add_test(NAME threshold.edges_hard_and_gradual_0_are_the_default_picture
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/same_picture.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
+          $<TARGET_FILE:imgcmp> ${CONE_SCENES}/cone_levels.pov ${POVRAY_TEST_OUT}/edges_hard_default
+          "Declare=Cone_Edges=0" "Declare=Cone_Edges=-1 Declare=Cone_Gradual=0")
+add_test(NAME threshold.outline_lies_on_the_level_boundaries_of_smooth_gradual_levels
+  COMMAND ${CMAKE_COMMAND} -E env HFNPR_CONE_SCENE=cone_outline.pov
+          ${CMAKE_CURRENT_SOURCE_DIR}/strokes_cone.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
+          $<TARGET_FILE:imgdark> ${CONE_SCENES} ${POVRAY_TEST_OUT}/outline_smooth_cone
+          Declare=Cone_Smooth=1 Declare=Cone_Gradual=0.1)
+set_tests_properties(
+  threshold.smooth_edges_at_one_ray_per_pixel_have_a_quarter_of_the_hard_border_error
+  threshold.smooth_and_gradual_levels_with_auto_view_are_the_same_at_one_and_three_threads
+  threshold.edges_hard_and_gradual_0_are_the_default_picture
+  threshold.outline_lies_on_the_level_boundaries_of_smooth_gradual_levels
+  PROPERTIES LABELS "povray;threshold")
+# auto N method volume: the closed form, for every density file kind and interpolation and for
+# a density pattern (POV-Ray's spherical: the same cone, sampled on a grid in the container).
+foreach(format float stock8 stock16 text)
+  foreach(interp 0 1 2)
+    set(name threshold.auto_volume_thresholds_of_the_${format}_cone_interpolate${interp}_are_the_closed_form)
+    add_test(NAME ${name}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/auto_volume_cone.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
+              ${CONE_SCENES} ${POVRAY_TEST_OUT}/${name} ${format} ${interp} 5 0.02)
+    set_tests_properties(${name} PROPERTIES LABELS "povray;threshold")
+  endforeach()
+endforeach()
+add_test(NAME threshold.auto_volume_thresholds_of_a_density_pattern_are_the_closed_form
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/auto_volume_cone.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
+          ${CONE_SCENES} ${POVRAY_TEST_OUT}/auto_volume_pattern pattern 1 5 0.02)
+foreach(method volume otsu)
+  add_test(NAME threshold.auto_${method}_thresholds_are_what_hfvox_info_prints
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/auto_same_as_hfvox.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:hfvox>
+            $<TARGET_FILE:make_volume> ${CONE_SCENES} ${POVRAY_TEST_OUT}/auto_same_${method} ${method} 5)
+  set_tests_properties(threshold.auto_${method}_thresholds_are_what_hfvox_info_prints PROPERTIES LABELS "povray;threshold")
+endforeach()
+add_test(NAME threshold.auto_view_levels_cover_equal_areas_of_the_pixels_reached
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/auto_view_areas.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
+          $<TARGET_FILE:imglevels> ${CONE_SCENES} ${POVRAY_TEST_OUT}/auto_view_areas)
+set_tests_properties(threshold.auto_volume_thresholds_of_a_density_pattern_are_the_closed_form
+  threshold.auto_view_levels_cover_equal_areas_of_the_pixels_reached PROPERTIES LABELS "povray;threshold")
+# The demo with smooth edges and gradual levels, against its golden image.
+hfnpr_golden_test(steam_threshold_smooth steam_threshold.pov steam Declare=Steam_Edges_Smooth=1)

@@ -17,3 +17,8 @@ set_target_properties(imglevels PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINA
 add_executable(imgdark imgdark.cpp)
 target_link_libraries(imgdark PRIVATE OpenImageIO::OpenImageIO)
 set_target_properties(imgdark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+
+# The error of a cone render's level borders against the analytic pixel coverage.
+add_executable(cone_border_error cone_border_error.cpp)
+target_link_libraries(cone_border_error PRIVATE OpenImageIO::OpenImageIO)
+set_target_properties(cone_border_error PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
