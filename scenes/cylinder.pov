@@ -1,5 +1,9 @@
 // Figure 6 of the thesis: a cylinder with a smooth inner density (left) and with turbulence
 // added (right), both drawn with density threshold colours.
+//
+//   hfvox voxelize models/cylinder.hf -o cylinder_smooth.df3 --res 128 --bbox -8,-8,-8,8,8,8 --format df3-float --param 0
+//   hfvox voxelize models/cylinder.hf -o cylinder_turbulent.df3 --res 128 --bbox -8,-8,-8,8,8,8 --format df3-float --param 1
+//   povray +L<folder of cylinder_smooth.inc> scenes/cylinder.pov +W640 +H480
 #version 3.7;
 #include "cylinder_smooth.inc"
 #include "cylinder_turbulent.inc"

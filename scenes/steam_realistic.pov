@@ -3,8 +3,10 @@
 // method 3, tricubic density, frequency 0). Slow on purpose: it is the baseline the cartoon
 // methods are measured against.
 //
-//   hfvox voxelize models/steam.hf -o steam.df3 --res 200 --bbox -8,-8,-8,8,8,8 --format df3-8
+//   hfvox voxelize models/steam.hf -o steam.df3 --res 200 --bbox -8,-8,-8,8,8,8 --format df3-float --range 0,0.25
 //   povray +L<folder of steam.inc> scenes/steam_realistic.pov +W320 +H240
+//
+// (--format df3-8 makes the thesis's 8-bit file instead: the same picture to within 1/255.)
 //
 // Declare=Steam_Emission_Only=1 gives the faster emission-only variant (same sampling, no
 // scattering, no light).

@@ -3,8 +3,10 @@
 // levels keep only a random part of their strokes (keep), so the outline is clear and the
 // inside fuzzy.
 //
-//   hfvox voxelize models/steam.hf -o steam.df3 --res 200 --bbox -8,-8,-8,8,8,8 --format df3-float
-//   povray +L<folder of steam.inc> scenes/steam_strokes.pov +W640 +H480
+// The README's docs/demo_strokes.png:
+//
+//   hfvox voxelize models/steam.hf -o steam.df3 --res 200 --bbox -8,-8,-8,8,8,8 --format df3-float --range 0,0.25
+//   povray +L<folder of steam.inc> scenes/steam_strokes.pov +W640 +H480 +A0.3
 #version 3.7;
 #include "steam.inc"
 #include "steam_camera.inc"

@@ -6,7 +6,7 @@
 // density-threshold cartoon (scenes/steam_threshold.pov); Steam_Turn_Coherent = 0 turns off the
 // strokes' frame-coherent random choices (the thesis's behaviour).
 //
-//   hfvox voxelize models/steam.hf -o steam.df3 --res 200 --bbox -8,-8,-8,8,8,8 --format df3-float
+//   hfvox voxelize models/steam.hf -o steam.df3 --res 200 --bbox -8,-8,-8,8,8,8 --format df3-float --range 0,0.25
 //   tools/render-frames --out out/steam_turn scenes/steam_turn.pov scenes/steam_turn.ini +L<folder of steam.inc>
 //   (or for one process: povray scenes/steam_turn.ini +L<folder> +Oout/steam_turn/)
 #version 3.7;

@@ -1,8 +1,19 @@
 // Figure 13 of the thesis: thin smoke (a thin convolution curve with low-frequency turbulence)
 // drawn with density threshold colours.
+//
+//   hfvox voxelize models/thinsmoke.hf -o thinsmoke.df3 --res 200 --bbox -8,-8,-8,8,8,8 --format df3-float --range 0,0.3
+//   povray +L<folder of thinsmoke.inc> scenes/thinsmoke.pov +W640 +H480 +A0.3
+//
+// (--range 0,0.3 maps the smoke's densest 0.30 to 1.) Declare=Thinsmoke_Edges_Smooth=1 draws the
+// level borders smooth; Declare=Thinsmoke_Auto=N chooses N thresholds (Declare=Thinsmoke_Method=0
+// volume, 1 otsu, 2 view) instead of the four below.
 #version 3.7;
 #include "thinsmoke.inc"
 #include "steam_camera.inc"
+
+#ifndef (Thinsmoke_Edges_Smooth) #declare Thinsmoke_Edges_Smooth = 0; #end
+#ifndef (Thinsmoke_Auto) #declare Thinsmoke_Auto = 0; #end
+#ifndef (Thinsmoke_Method) #declare Thinsmoke_Method = 0; #end
 
 global_settings { assumed_gamma 1.0 }
 background { rgb 0 }
@@ -12,10 +23,17 @@ box { 0, 1
   interior {
     media {
       npr_threshold {
-        [0.20 rgb 0.30]
-        [0.40 rgb 0.50]
-        [0.60 rgb 0.75]
-        [0.80 rgb 1.00]
+        #if (Thinsmoke_Auto > 0)
+          auto Thinsmoke_Auto
+          #switch (Thinsmoke_Method) #case (0) method volume #break #case (1) method otsu #break #case (2) method view #break #end
+          colours rgb 0.30, rgb 1.00
+        #else
+          [0.20 rgb 0.30]
+          [0.40 rgb 0.50]
+          [0.60 rgb 0.75]
+          [0.80 rgb 1.00]
+        #end
+        #if (Thinsmoke_Edges_Smooth) edges smooth #end
       }
       density { density_file df3 thinsmoke_File interpolate 2 }
     }

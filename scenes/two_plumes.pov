@@ -1,5 +1,8 @@
 // Two plumes of steam side by side, drawn with strokes: each level's contour splits into two
 // pieces on every image row, and each piece gets its own outline (no stroke across the gap).
+//
+//   hfvox voxelize models/steam.hf -o steam.df3 --res 200 --bbox -8,-8,-8,8,8,8 --format df3-float --range 0,0.25
+//   povray +L<folder of steam.inc> scenes/two_plumes.pov +W640 +H480
 #version 3.7;
 #include "steam.inc"
 
