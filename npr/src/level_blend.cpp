@@ -84,8 +84,7 @@ LevelWeights levelWeights(double m0, const PixelSlope* slope, const double* thre
   return w;
 }
 
-Rgbft blendLevels(const LevelWeights& weights, const std::vector<ThresholdEntry>& entries,
-                  const Rgbft& behind) {
+Rgbft blendLevels(const LevelWeights& weights, const ThresholdStyle& style, const Rgbft& behind) {
   double sum[5] = {0, 0, 0, 0, 0};
   auto add = [&sum](double w, const Rgbft& c) {
     sum[0] += w * c.red;
@@ -95,10 +94,10 @@ Rgbft blendLevels(const LevelWeights& weights, const std::vector<ThresholdEntry>
     sum[4] += w * c.transmit;
   };
   add(weights.weight[0], behind);
-  const int n = std::min<int>(weights.count, int(entries.size()));
+  const int n = std::min<int>(weights.count, int(style.entries.size()));
   for (int j = 1; j <= n; ++j) {
     const double w = weights.weight[std::size_t(j)];
-    if (w > 0) add(w, compositeOver(entries[std::size_t(j - 1)].colour, behind));
+    if (w > 0) add(w, compositeOver(thresholdLevelColour(style, j), behind));
   }
   Rgbft out;
   out.red = float(sum[0]);

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 #include "media_style_levels.h"
 
@@ -81,11 +80,20 @@ Rgbft autoColour(const std::vector<Rgbft>& given, int k, int n) {
   return out;
 }
 
+// A lit level's colour depends on the light at its first crossing, which a blend of two
+// levels' colours by pixel share has no single point for.
+std::string checkLitBlend(const ThresholdStyle& s) {
+  if (!s.lit || (s.edges == EdgeMode::Hard && s.gradual == 0)) return "";
+  return std::string("npr_threshold: a lit { } block cannot be combined with ") +
+         (s.edges == EdgeMode::Smooth ? "edges smooth" : "gradual " + g6(s.gradual));
+}
+
 }  // namespace
 
 std::string checkThresholdLevels(const ThresholdStyle& style) {
   std::string e = checkAuto(style);
   if (e.empty()) e = checkGradual(style);
+  if (e.empty()) e = checkLitBlend(style);
   return e;
 }
 
@@ -94,8 +102,7 @@ double MediaStyle::smoothWindow() const {
   double gap = threshold->entries[0].threshold;
   for (std::size_t k = 1; k < threshold->entries.size(); ++k)
     gap = std::min(gap, threshold->entries[k].threshold - threshold->entries[k - 1].threshold);
-  static const double share = std::getenv("HFNPR_SMOOTH_SHARE") ? std::atof(std::getenv("HFNPR_SMOOTH_SHARE")) : 0.25;  // TEMP
-  return gap > 0 ? share * gap : 0;
+  return gap > 0 ? 0.25 * gap : 0;
 }
 
 double MediaStyle::blendWindow() const {

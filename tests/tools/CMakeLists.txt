@@ -22,3 +22,11 @@ set_target_properties(imgdark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY
 add_executable(cone_border_error cone_border_error.cpp)
 target_link_libraries(cone_border_error PRIVATE OpenImageIO::OpenImageIO)
 set_target_properties(cone_border_error PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+# `colour auto` in a render: each stroke pixel is the smoke colour over the background.
+add_executable(imgsmoke imgsmoke.cpp)
+target_link_libraries(imgsmoke PRIVATE OpenImageIO::OpenImageIO)
+set_target_properties(imgsmoke PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+# A lit cartoon of analytic balls against its closed form (tests/povray/lit_spheres.sh).
+add_executable(lit_check lit_check.cpp)
+target_link_libraries(lit_check PRIVATE OpenImageIO::OpenImageIO)
+set_target_properties(lit_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)

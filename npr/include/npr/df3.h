@@ -17,6 +17,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -79,10 +81,35 @@ std::string tryReadDf3File(const std::string& path, Volume& out,
 // infinite (a reader would refuse the file). `name` is used in messages only.
 std::vector<std::uint8_t> encodeDf3(const Volume& volume, const std::string& name = "volume");
 
+// The same bytes in order, handed to `emit` in pieces of at most a few MiB (straight from the
+// volume's memory where its samples already are the file's encoding), so that a writer needs no
+// second copy of the volume. Throws Df3Error as encodeDf3 does, before emitting anything.
+using Df3Chunk = std::function<void(const std::uint8_t* bytes, std::size_t size)>;
+void encodeDf3Chunks(const Volume& volume, const std::string& name, const Df3Chunk& emit);
+
 // Writes encodeDf3(volume) to `path` through a temporary file in the same folder, renamed onto
 // `path` only when complete: a failure leaves no partial file and any previous `path` intact.
 // Throws Df3Error naming the path.
 void writeDf3File(const std::string& path, const Volume& volume);
+
+// The same, while the volume is being filled: the header at once, then the samples in file order
+// (x fastest, then y, then z) as the caller says they are ready, then commit(). Until commit()
+// nothing is at `path`; a writer destroyed before it (an exception, a kill) leaves nothing.
+// Every call throws Df3Error naming the path (a bad format, a NaN sample, a failed write).
+class Df3Writer {
+ public:
+  Df3Writer(const std::string& path, const Volume& volume);  // the volume must outlive the writer
+  ~Df3Writer();
+  Df3Writer(const Df3Writer&) = delete;
+  Df3Writer& operator=(const Df3Writer&) = delete;
+  // Samples up to (not including) index `end` are final: writes those not yet written.
+  void writeSamples(std::size_t end);
+  void commit();  // writes the rest and puts the file in place
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace npr
 

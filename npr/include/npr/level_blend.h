@@ -55,9 +55,9 @@ LevelWeights levelWeights(double m0, const PixelSlope* slope, const double* thre
                           double gradual);
 
 // The colour the levels put over `behind`: sum_j weight[j] compositeOver(colour_j, behind),
+// colour_j = thresholdLevelColour(style, j) (an entry's colour, or colour auto's smoke layer),
 // with level 0 being `behind` itself.
-Rgbft blendLevels(const LevelWeights& weights, const std::vector<ThresholdEntry>& entries,
-                  const Rgbft& behind);
+Rgbft blendLevels(const LevelWeights& weights, const ThresholdStyle& style, const Rgbft& behind);
 
 }  // namespace npr
 

@@ -111,13 +111,14 @@ TEST(LevelBlend, BelowTheFirstRampTheRayShowsWhatLiesBehind) {
 }
 
 TEST(LevelBlend, AFullWeightShowsExactlyThatLevelOverWhatLiesBehind) {
-  std::vector<ThresholdEntry> entries(2);
-  entries[0].colour = Rgbft{0.2f, 0.3f, 0.4f, 0.0f, 0.5f};
-  entries[1].colour = Rgbft{0.9f, 0.8f, 0.7f, 0.25f, 0.0f};
+  ThresholdStyle style;
+  style.entries.resize(2);
+  style.entries[0].colour = Rgbft{0.2f, 0.3f, 0.4f, 0.0f, 0.5f};
+  style.entries[1].colour = Rgbft{0.9f, 0.8f, 0.7f, 0.25f, 0.0f};
   const Rgbft behind{0.1f, 0.6f, 0.3f, 0.0f, 1.0f};
   const double T[2] = {0.2, 0.5};
   const LevelWeights w = levelWeights(0.6, nullptr, T, 2, 0.0);
-  const Rgbft a = blendLevels(w, entries, behind), b = compositeOver(entries[1].colour, behind);
+  const Rgbft a = blendLevels(w, style, behind), b = compositeOver(style.entries[1].colour, behind);
   EXPECT_EQ(a.red, b.red);
   EXPECT_EQ(a.green, b.green);
   EXPECT_EQ(a.blue, b.blue);
@@ -126,15 +127,33 @@ TEST(LevelBlend, AFullWeightShowsExactlyThatLevelOverWhatLiesBehind) {
 }
 
 TEST(LevelBlend, AHalfCoveredPixelIsTheMeanOfTheTwoComposites) {
-  std::vector<ThresholdEntry> entries(1);
-  entries[0].colour = Rgbft{1.0f, 1.0f, 1.0f, 0.0f, 0.0f};
+  ThresholdStyle style;
+  style.entries.resize(1);
+  style.entries[0].colour = Rgbft{1.0f, 1.0f, 1.0f, 0.0f, 0.0f};
   const Rgbft behind{0.0f, 0.0f, 0.5f, 0.0f, 1.0f};
   const double T[1] = {0.5};
   const PixelSlope g{0.2, 0.0};
-  const Rgbft c = blendLevels(levelWeights(0.5, &g, T, 1, 0.0), entries, behind);
+  const Rgbft c = blendLevels(levelWeights(0.5, &g, T, 1, 0.0), style, behind);
   EXPECT_NEAR(c.red, 0.5, 1e-6);
   EXPECT_NEAR(c.blue, 0.75, 1e-6);
   EXPECT_NEAR(c.transmit, 0.5, 1e-6);
+}
+
+TEST(LevelBlend, ColourAutoLevelsBlendTheSmokeLayersOfTheirThresholds) {
+  ThresholdStyle style;
+  style.entries.resize(2);
+  style.entries[0].threshold = 0.2;
+  style.entries[1].threshold = 0.5;
+  style.colourAuto = true;
+  const Rgbft behind{0.0f, 0.0f, 1.0f, 0.0f, 1.0f};
+  const double T[2] = {0.2, 0.5};
+  const PixelSlope g{0.2, 0.0};
+  const Rgbft c = blendLevels(levelWeights(0.5, &g, T, 2, 0.0), style, behind);
+  const Rgbft one = compositeOver(thresholdLevelColour(style, 1), behind);
+  const Rgbft two = compositeOver(thresholdLevelColour(style, 2), behind);
+  EXPECT_NEAR(c.red, 0.5 * (one.red + two.red), 1e-6) << "half the pixel at each level";
+  EXPECT_NEAR(c.blue, 0.5 * (one.blue + two.blue), 1e-6);
+  EXPECT_NE(one.red, two.red) << "the two layers differ, so the test can tell them apart";
 }
 
 }  // namespace

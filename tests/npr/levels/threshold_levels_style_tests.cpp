@@ -8,7 +8,12 @@ namespace {
 
 ThresholdStyle levels(std::initializer_list<double> ts) {
   ThresholdStyle s;
-  for (double t : ts) s.entries.push_back(ThresholdEntry{t, Rgbft{0.5f, 0.5f, 0.5f, 0, 0}});
+  for (double t : ts) {
+    ThresholdEntry e;
+    e.threshold = t;
+    e.colour = Rgbft{0.5f, 0.5f, 0.5f, 0, 0};
+    s.entries.push_back(e);
+  }
   return s;
 }
 
@@ -140,6 +145,18 @@ TEST(ThresholdLevelsStyle, AGradualTooWideForTheChosenThresholdsIsRefusedWhenThe
   ASSERT_EQ(m.finalize(), "") << "the thresholds are not known yet";
   const std::string e = m.chooseAutoThresholds({0.3, 0.4});
   EXPECT_NE(e.find("gradual 0.2 is wider than the gap between thresholds 0.3 and 0.4"), std::string::npos) << e;
+}
+
+TEST(ThresholdLevelsStyle, ALitBlockIsRefusedWithSmoothEdgesOrGradualLevels) {
+  ThresholdStyle smooth = levels({0.2, 0.5});
+  smooth.lit = LitStyle{};
+  EXPECT_EQ(finalized(smooth), "");
+  smooth.edges = EdgeMode::Smooth;
+  EXPECT_EQ(finalized(smooth), "npr_threshold: a lit { } block cannot be combined with edges smooth");
+  ThresholdStyle gradual = levels({0.2, 0.5});
+  gradual.lit = LitStyle{};
+  gradual.gradual = 0.1;
+  EXPECT_EQ(finalized(gradual), "npr_threshold: a lit { } block cannot be combined with gradual 0.1");
 }
 
 }  // namespace
