@@ -27,7 +27,7 @@ run() {
     [ -n "$c" ] && chose=$(best "$chose" "$c")
   done
   printf "%-14s parse %7.3f s  trace %7.3f s  choosing %9s ms  %s\n" "$name" "$parse" "$trace" "${chose:--}" \
-    "$(grep -o 'auto 5 method [a-z]*: .*' "$work/$name.log" || true)"
+    "$(tr -d '\n' <"$work/$name.log" | grep -o 'auto 5 method [a-z]*: [^)]*)' || true)"
 }
 run hand_picked; plain_parse=$parse plain_trace=$trace
 run auto_volume Declare=Steam_Auto=5 Declare=Steam_Method=0; volume_ms=$chose

@@ -231,7 +231,7 @@ if(HFNPR_TEST_POVRAY)
     --message "gradual_wider_than_gap.pov' line"
     --message "npr_threshold: gradual 0.4 is wider than the gap between thresholds 0.2 and 0.5 (entries 1 and 2)")
   bad_scene(WithAGradualTooWideForTheThresholdsAutoChose gradual_too_wide_for_auto.pov
-    --message "gradual_too_wide_for_auto.pov line 6: npr_threshold: gradual 0.5 is" --message "(auto 5 method volume: ")
+    --message "gradual_too_wide_for_auto.pov' line 8: Parse Error" --message "npr_threshold: gradual 0.5 is more than twice the first" --message "(auto 5 method volume: 0.078125")
   bad_scene(WithUnknownEdges unknown_edges.pov
     --message "unknown_edges.pov' line" --message "npr_threshold: edges must be 'hard' or 'smooth', not 'soft'")
   bad_scene(WithAutoViewThroughAFisheyeCamera auto_view_fisheye.pov

@@ -4,6 +4,8 @@
 # ball's volume) within the voxel discretisation, for a density file of any kind and
 # interpolation, or for POV-Ray's spherical pattern (a grid of samples in the container).
 #   auto_volume_cone.sh POVRAY MAKE_VOLUME SCENES OUT FORMAT|pattern INTERPOLATE N TOLERANCE
+# (POV-Ray wraps its messages at 80 columns by inserting a newline: removing the newlines
+# gives the message back.)
 set -euo pipefail
 povray=$1 make_volume=$2 scenes=$3 out=$4 format=$5 interp=$6 n=$7 tol=$8
 mkdir -p "$out"; cd "$out"
@@ -12,7 +14,7 @@ if [ "$format" = pattern ]; then pattern=1; else "$make_volume" cone cone.df3 64
 "$povray" +I"$scenes/cone_levels.pov" +Ocone.png +W16 +H16 -D -P +FN8 Declare=Cone_Auto="$n" \
   Declare=Cone_Method=0 Declare=Cone_Interpolate="$interp" Declare=Cone_Pattern=$pattern >render.log 2>&1 \
   || { tail -20 render.log; exit 1; }
-line=$(grep -o "npr_threshold auto $n method volume: [^(]*" render.log) || { echo "FAIL: no thresholds in the render log"; tail -20 render.log; exit 1; }
+line=$(tr -d '\n' <render.log | grep -o "npr_threshold auto $n method volume: [^(]*") || { echo "FAIL: no thresholds in the render log"; tail -20 render.log; exit 1; }
 echo "$line"
 awk -v n="$n" -v tol="$tol" -v line="$line" 'BEGIN {
   sub(/.*: /, "", line); m = split(line, t, ", ")
