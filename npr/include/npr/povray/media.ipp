@@ -100,12 +100,14 @@ class NprMediaBinding
 			return out;
 		}
 
-		// The largest density along the ray's segment [t0, t1] (auto thresholds, method view).
+		// The largest density along the ray's segment [t0, t1] (auto thresholds, method view), to
+		// 1e-5: finer than the view histogram needs, and it lets the search skip most blocks.
 		double MaxDensity(const Ray& ray, DBL t0, DBL t1, TraceThreadData *td) const
 		{
 			const double above = std::numeric_limits<double>::max();
 			npr::CrossingOptions exact;
 			exact.exactMaxDensity = true;
+			exact.maxTolerance = 1e-5;
 			return FindLevels(ray, t0, t1, &above, 1, exact, td).maxDensity;
 		}
 
