@@ -94,8 +94,11 @@ struct StrokeMediaStyle {
   SmokeColour smoke;                 // smoke_colour, opacity_scale
 };
 
-// How exactly blended levels need a ray's maximum density in the style's windows.
-constexpr double kBlendMaxTolerance = 1e-6;
+// How exactly blended levels need a ray's maximum density in the style's windows: an error
+// of 1e-4 moves a border pixel's share by 1e-4 / (its density change across the pixel), below
+// an 8-bit step for the borders measured (the cone's error was the same as with 1e-6), and
+// lets the search skip more blocks.
+constexpr double kBlendMaxTolerance = 1e-4;
 
 struct MediaStyle {
   std::optional<ThresholdStyle> threshold;
