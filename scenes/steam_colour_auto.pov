@@ -5,6 +5,7 @@
 //   Steam_Bands 1: also npr_threshold bands of colour auto under the strokes (default 0)
 //   Steam_Wall_Only 1: the wall alone, without the steam (for the tests)
 //
+//   hfvox voxelize models/steam.hf -o steam.df3 --res 200 --bbox -8,-8,-8,8,8,8 --format df3-float --range 0,0.25
 //   povray +L<folder of steam.inc> scenes/steam_colour_auto.pov +W640 +H480
 #version 3.7;
 #include "steam.inc"

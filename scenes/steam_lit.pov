@@ -1,7 +1,7 @@
 // The steam cartoon of steam_threshold.pov lit by one light: each of the five levels shows a lit
 // tone and a shadow tone (npr_threshold's lit { }, docs/lit-cartoon.md).
 //
-//   hfvox voxelize models/steam.hf -o steam.df3 --res 200 --bbox -8,-8,-8,8,8,8 --format df3-float
+//   hfvox voxelize models/steam.hf -o steam.df3 --res 200 --bbox -8,-8,-8,8,8,8 --format df3-float --range 0,0.25
 //   povray +L<folder of steam.inc> scenes/steam_lit.pov +W320 +H240
 //
 // Declare on the command line:

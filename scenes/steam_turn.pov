@@ -8,7 +8,7 @@
 // lit cartoon of scenes/steam_lit.pov (two tones per level, cast shadows) with the light fixed
 // on the upper left of the first frame while the camera turns.
 //
-//   hfvox voxelize models/steam.hf -o steam.df3 --res 200 --bbox -8,-8,-8,8,8,8 --format df3-float
+//   hfvox voxelize models/steam.hf -o steam.df3 --res 200 --bbox -8,-8,-8,8,8,8 --format df3-float --range 0,0.25
 //   tools/render-frames --out out/steam_turn scenes/steam_turn.pov scenes/steam_turn.ini +L<folder of steam.inc>
 //   (or for one process: povray scenes/steam_turn.ini +L<folder> +Oout/steam_turn/)
 #version 3.7;

@@ -24,3 +24,4 @@ hfnpr_gtests(npr_vdb_tests "npr.vdb." npr unit)
 
 add_subdirectory(strokes)
 add_subdirectory(media)
+add_subdirectory(levels)

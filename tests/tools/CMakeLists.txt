@@ -18,6 +18,10 @@ add_executable(imgdark imgdark.cpp)
 target_link_libraries(imgdark PRIVATE OpenImageIO::OpenImageIO)
 set_target_properties(imgdark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
 
+# The error of a cone render's level borders against the analytic pixel coverage.
+add_executable(cone_border_error cone_border_error.cpp)
+target_link_libraries(cone_border_error PRIVATE OpenImageIO::OpenImageIO)
+set_target_properties(cone_border_error PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
 # `colour auto` in a render: each stroke pixel is the smoke colour over the background.
 add_executable(imgsmoke imgsmoke.cpp)
 target_link_libraries(imgsmoke PRIVATE OpenImageIO::OpenImageIO)

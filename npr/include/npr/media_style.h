@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "npr/auto_thresholds.h"
 #include "npr/smoke_colour.h"
 #include "npr/stroke_options.h"
 #include "npr/lit_style.h"
@@ -46,12 +47,29 @@ struct ThresholdOutline {
   float width = 1.0f;  // pixels, > 0
 };
 
+// How a level border is drawn: a step at the pixel's centre ray (hard, the thesis's look) or
+// the share of the pixel each level covers (smooth; level_blend.h).
+enum class EdgeMode { Hard, Smooth };
+
+// npr_threshold's `auto N [method M] [colours C1, ..., Cm]`: N thresholds chosen from the
+// density before tracing (auto_thresholds.h), coloured along the given colours.
+struct AutoLevels {
+  int count = 0;
+  AutoMethod method = AutoMethod::Volume;
+  std::vector<Rgbft> colours;  // none: rgb 0.25 to rgb 1; one: every level; more: a ramp through them
+  bool chosen = false;         // the entries hold the chosen thresholds
+  std::string where;           // "scene.pov line 12": the block, for the messages
+};
+
 // npr_threshold { [T1 colour1] ... [Tn colourn]  crossing exact | crossing sampled N
-//                 outline C width W }
+//                 outline C width W  edges hard|smooth  gradual W  auto N ... }
 struct ThresholdStyle {
   std::vector<ThresholdEntry> entries;  // strictly increasing thresholds
   CrossingOptions crossing;             // exact (default) or sampled N
   std::optional<ThresholdOutline> outline;
+  EdgeMode edges = EdgeMode::Hard;
+  double gradual = 0;                   // density width of each level's colour ramp
+  std::optional<AutoLevels> automatic;  // entries chosen before tracing
   bool colourAuto = false;  // `colour auto`: every band is the smoke's layer over what is behind
   SmokeColour smoke;        // smoke_colour, opacity_scale
   std::optional<LitStyle> lit;  // `lit { }`: light and shadow tones (npr/lit_tones.h)
@@ -76,6 +94,12 @@ struct StrokeMediaStyle {
   SmokeColour smoke;                 // smoke_colour, opacity_scale
 };
 
+// How exactly blended levels need a ray's maximum density in the style's windows: an error
+// of 1e-4 moves a border pixel's share by 1e-4 / (its density change across the pixel), below
+// an 8-bit step for the borders measured (the cone's error was the same as with 1e-6), and
+// lets the search skip more blocks.
+constexpr double kBlendMaxTolerance = 1e-4;
+
 struct MediaStyle {
   std::optional<ThresholdStyle> threshold;
   std::optional<StrokeMediaStyle> strokes;
@@ -96,6 +120,21 @@ struct MediaStyle {
   // kMaxThresholdLevels in all, stroke widths > 0, spacing >= 1, keep in [0,1]) and builds the
   // merged list. Returns "" when usable, else a message naming the block, entry and value.
   std::string finalize();
+
+  // npr_threshold's smooth edges and gradual levels (media_style_levels.cpp): the colours
+  // blend levels, from each ray's maximum density, which the search finds exactly within
+  // blendWindow() of a threshold (CrossingOptions::maxWindow): half the gradual width, plus
+  // for smooth edges smoothWindow(), a quarter of the narrowest gap between thresholds (from 0
+  // to the first included), within which most pixels' own spread stays (steeper ones refine
+  // their maximum near the highest density found).
+  bool blendsLevels() const { return threshold && (threshold->edges == EdgeMode::Smooth || threshold->gradual > 0); }
+  double blendWindow() const;
+  double smoothWindow() const;
+  // An `auto` block whose thresholds are still to be chosen.
+  bool autoPending() const { return threshold && threshold->automatic && !threshold->automatic->chosen; }
+  // Gives an `auto` block its thresholds: entries coloured along its colours, then finalize()
+  // again (keeping the sequence). Returns "" or the message of the first check that fails.
+  std::string chooseAutoThresholds(const std::vector<double>& chosen);
 
   // The npr_threshold level for a merged level reached (0 = none).
   int thresholdLevel(int mergedLevel) const { return thresholdLevelOf.at(mergedLevel); }
