@@ -8,7 +8,8 @@ add_executable(npr_volume_tests
   threshold_crossing_tests.cpp
   crossing_edge_case_tests.cpp
   crossing_random_tests.cpp
-  function_crossing_tests.cpp)
+  function_crossing_tests.cpp
+  interval_crossing_tests.cpp)
 target_link_libraries(npr_volume_tests PRIVATE npr GTest::gtest_main)
 target_include_directories(npr_volume_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(npr_volume_tests PRIVATE -Wall -Wextra)
