@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
 # Build the patched POV-Ray 3.7.0.10 (called by the `povray` target of CMakeLists.txt).
 #
-#   build-povray.sh REPO POVRAY_DIR NPR_LIBRARY NPR_INCLUDE BIN_DIR
+#   build-povray.sh REPO POVRAY_DIR LIBRARIES INCLUDE_DIRS BIN_DIR
+#
+# LIBRARIES     our libraries the patched POV-Ray links (npr, hfvox_core and what they need),
+#               one argument, space-separated, in link order
+# INCLUDE_DIRS  the folders of their headers that the patched files include, space-separated
 #
 # POVRAY_DIR/pristine  Debian's source, verified and prepared (third_party/fetch-povray.sh)
 # POVRAY_DIR/work      a copy of it with povray-patches/series applied, configured once and then
@@ -12,8 +16,8 @@
 set -euo pipefail
 
 die() { echo "build-povray: $*" >&2; exit 1; }
-[ $# -eq 5 ] || die "usage: build-povray.sh REPO POVRAY_DIR NPR_LIBRARY NPR_INCLUDE BIN_DIR"
-repo=$1; dir=$2; npr_lib=$3; npr_include=$4; bin=$5
+[ $# -eq 5 ] || die "usage: build-povray.sh REPO POVRAY_DIR LIBRARIES INCLUDE_DIRS BIN_DIR"
+repo=$1; dir=$2; libs=$3; includes=$4; bin=$5
 mkdir -p "$dir" "$bin"
 dir=$(cd "$dir" && pwd)
 jobs=$(nproc 2>/dev/null || echo 2)
@@ -34,14 +38,15 @@ fi
 "$repo/cmake/apply-povray-patches.sh" "$dir/pristine" "$work" "$repo/povray-patches"
 
 # Configure as Debian's debian/rules does (same flags as the stock binary, so that the parity
-# tests can ask for identical images), headless, with our npr library on the link line.
+# tests can ask for identical images), headless, with our libraries on the link line.
 cxxflags="$(cd "$work" && DEB_BUILD_MAINT_OPTIONS=hardening=+all dpkg-buildflags --get CXXFLAGS) -O3"
-cppflags="$(DEB_BUILD_MAINT_OPTIONS=hardening=+all dpkg-buildflags --get CPPFLAGS) -I$npr_include"
+cppflags="$(DEB_BUILD_MAINT_OPTIONS=hardening=+all dpkg-buildflags --get CPPFLAGS)"
+for include in $includes; do cppflags+=" -I$include"; done
 ldflags="$(DEB_BUILD_MAINT_OPTIONS=hardening=+all dpkg-buildflags --get LDFLAGS)"
 conf_args=(--disable-optimiz --disable-strip --without-x --without-libsdl
   --with-boost-thread=boost_thread --sysconfdir="$dir/etc"
   "COMPILED_BY=hfnpr (POV-Ray patched for artistic rendering of functional volumes)"
-  "CXXFLAGS=$cxxflags" "CPPFLAGS=$cppflags" "LDFLAGS=$ldflags" "LIBS=$npr_lib")
+  "CXXFLAGS=$cxxflags" "CPPFLAGS=$cppflags" "LDFLAGS=$ldflags" "LIBS=$libs")
 conf_id=$(printf '%s\n' "${conf_args[@]}" | sha256sum | cut -d' ' -f1)
 if [ ! -f "$work/.hfnpr-configured" ] || [ "$(cat "$work/.hfnpr-configured")" != "$conf_id" ]; then
   echo "build-povray: configuring (log: $dir/configure.log)"
@@ -54,10 +59,12 @@ if [ ! -f "$work/.hfnpr-configured" ] || [ "$(cat "$work/.hfnpr-configured")" !=
   echo "$conf_id" >"$work/.hfnpr-configured"
 fi
 
-# make does not know that the binary depends on our library: relink when the library changed.
-if [ -f "$work/unix/povray" ] && [ "$npr_lib" -nt "$work/unix/povray" ]; then
-  rm -f "$work/unix/povray"
-fi
+# make does not know that the binary depends on our libraries: relink when one changed.
+for lib in $libs; do
+  if [ -f "$work/unix/povray" ] && [ "$lib" -nt "$work/unix/povray" ]; then
+    rm -f "$work/unix/povray"
+  fi
+done
 echo "build-povray: make -j$jobs (log: $dir/make.log)"
 if ! make -C "$work" -j"$jobs" >"$dir/make.log" 2>&1; then
   grep -E 'error|Error' "$dir/make.log" | head -n 20 >&2 || true

@@ -18,15 +18,18 @@
 #include "backend/pattern/warps.h"
 
 #include "npr/frame_record.h"
+#include "npr/interval_crossings.h"
 #include "npr/media_style.h"
 #include "npr/threshold_crossings.h"
+#include "npr/povray/hyperfun_pattern.h"
 
 namespace pov
 {
 
 // How one media's rays meet its density: either an exact search in a density file's voxels
-// (rays mapped into the file's unit cube by the density's transformations), or sampling with
-// refinement of POV-Ray's own density evaluation (any other density).
+// (rays mapped into the file's unit cube by the density's transformations), an exact search on a
+// hyperfun pattern's function (rays mapped into model space), or sampling with refinement of
+// POV-Ray's own density evaluation (any other density).
 class NprMediaBinding
 {
 	public:
@@ -52,26 +55,35 @@ class NprMediaBinding
 					warps = density->Warps;
 				}
 			}
+			// The same conditions for a hyperfun pattern, whose values never exceed 1.
+			if(density != NULL && density->Next == NULL && density->Type == HYPERFUN_PATTERN &&
+			   density->Vals.Npr_Hyperfun != NULL && Npr_IsIdentityMap(density->Blend_Map) &&
+			   density->Wave_Type == RAMP_WAVE && Npr_OnlyTransforms(density->Warps) &&
+			   (density->Frequency == 0.0 || (density->Frequency == 1.0 && density->Phase == 0.0)))
+			{
+				const Npr_Hyperfun_Pattern& pattern = *density->Vals.Npr_Hyperfun;
+				hyperfun = pattern.field;
+				hyperfunSearch = pattern.search;
+				hyperfunGrid = pattern.Grid(); // built now, at parse time, once per pattern
+				warps = density->Warps;
+			}
 			this->density = density;
 			if(std::getenv("HFNPR_STATS") != NULL)
-				std::fprintf(stderr, "hfnpr: npr media density: %s\n", finder ? "density file, exact voxel search" : "general density, sampling with refinement");
+				std::fprintf(stderr, "hfnpr: npr media density: %s\n", finder ? "density file, exact voxel search" :
+				             hyperfun ? "hyperfun function, interval root isolation" : "general density, sampling with refinement");
 		}
 
 		npr::CrossingResult Find(const npr::MediaStyle& style, const Ray& ray, DBL depth, TraceThreadData *td) const
 		{
 			if(finder)
+				return finder->find(Npr_PatternRay(ray), 0.0, depth, &style.thresholds[0], (int)style.thresholds.size(), style.crossing);
+			if(hyperfun && style.crossing.method == npr::CrossingMethod::Exact)
 			{
-				// Map the ray into the file's unit cube through the density's transformations; the
-				// map is affine, so the ray parameter t is the same on both sides.
-				npr::Ray r;
-				VECTOR p0, p1;
-				Assign_Vector(p0, ray.Origin);
-				VAdd(p1, ray.Origin, ray.Direction);
-				Npr_Warp(p0, warps);
-				Npr_Warp(p1, warps);
-				r.origin = npr::Vec3{p0[X], p0[Y], p0[Z]};
-				r.direction = npr::Vec3{p1[X] - p0[X], p1[Y] - p0[Y], p1[Z] - p0[Z]};
-				return finder->find(r, 0.0, depth, &style.thresholds[0], (int)style.thresholds.size(), style.crossing);
+				npr::IntervalCrossingOptions options = hyperfunSearch;
+				options.depthTolerance = style.crossing.tolerance;
+				options.reachTolerance = style.crossing.reachTolerance;
+				return npr::findIntervalCrossings(hyperfun->thread_density(), hyperfunGrid, Npr_PatternRay(ray), 0.0, depth,
+				                                  &style.thresholds[0], (int)style.thresholds.size(), options);
 			}
 			NprPigmentDensity f(density, td);
 			npr::Ray r;
@@ -84,8 +96,27 @@ class NprMediaBinding
 
 	private:
 		std::unique_ptr<npr::VolumeCrossingFinder> finder;
+		std::shared_ptr<const hfvox::ModelDensityField> hyperfun; // a hyperfun pattern's model
+		npr::IntervalCrossingOptions hyperfunSearch;
+		const npr::DensityBoundGrid *hyperfunGrid = NULL;        // owned by the model
 		const WARP *warps = NULL;
 		const PIGMENT *density = NULL;
+
+		// The ray in the pattern's space (a density file's unit cube, a model's space) through
+		// the density's transformations; the map is affine, so the ray parameter t is the same
+		// on both sides.
+		npr::Ray Npr_PatternRay(const Ray& ray) const
+		{
+			npr::Ray r;
+			VECTOR p0, p1;
+			Assign_Vector(p0, ray.Origin);
+			VAdd(p1, ray.Origin, ray.Direction);
+			Npr_Warp(p0, warps);
+			Npr_Warp(p1, warps);
+			r.origin = npr::Vec3{p0[X], p0[Y], p0[Z]};
+			r.direction = npr::Vec3{p1[X] - p0[X], p1[Y] - p0[Y], p1[Z] - p0[Z]};
+			return r;
+		}
 
 		// POV-Ray's density at a point, as media sees it (the product of the media's density
 		// pigments); its grey value (mean of red, green, blue) is compared with the thresholds.
