@@ -27,7 +27,7 @@ class IntervalSearch {
   void reachNonPositive(double t0) { reachAt(t0, 0.0); }
 
   // One piece of the segment whose start is the front (everything before it is settled).
-  void piece(double a, double b) { piece(a, b, bound(a, b)); }
+  void piece(double a, double b) { top(a, b, bound(a, b)); }
 
   // A grid cell's piece [a, b] with the cell's precomputed bound C.
   void cell(double a, double b, const DensityBound& C) {
@@ -42,7 +42,7 @@ class IntervalSearch {
     DensityBound B = bound(a, b);
     const DensityBound both{std::max(B.lo, C.lo), std::min(B.hi, C.hi)};
     if (both.lo <= both.hi) B = both;
-    piece(a, b, B);
+    top(a, b, B);
   }
 
   CrossingResult result() const { return r_; }
@@ -69,6 +69,19 @@ class IntervalSearch {
     while (pending() && v >= level()) r_.firstCrossing[std::size_t(r_.level++)] = t;
   }
 
+  // A top-level piece: after a crossing the search goes on from it with the rest of this piece
+  // as one new piece (one bound rules out the rest for the next level when it can), instead of
+  // climbing back through the halves around the crossing.
+  void top(double a, double b, const DensityBound& B) {
+    restart_ = -kInf;
+    piece(a, b, B);
+    while (restart_ > -kInf && pending()) {
+      const double from = restart_;
+      restart_ = -kInf;
+      if (from < b) piece(from, b, bound(from, b));
+    }
+  }
+
   // [a, b] with its bound B, for every level pending now or reached inside it.
   void piece(double a, double b, const DensityBound& B) {
     reachAt(a, B.lo);  // B.lo <= d(a)
@@ -83,7 +96,7 @@ class IntervalSearch {
     }
     const double m = 0.5 * (a + b);
     piece(a, m, bound(a, m));
-    if (pending()) piece(m, b, bound(m, b));
+    if (pending() && restart_ == -kInf) piece(m, b, bound(m, b));
   }
 
   // A piece decided by point values: its bound is within valueTolerance of the level, or it is
@@ -103,7 +116,7 @@ class IntervalSearch {
     // Now d(a) < level: a value reaching it brackets a crossing.
     const double vb = value(b);
     if (vb >= level()) {
-      crossing(a, b, vb, b);
+      crossing(a, b, vb);
       return;
     }
     if (!(B.hi < level() + valueTol_)) {  // the bound is still wide here: look inside once more
@@ -111,16 +124,16 @@ class IntervalSearch {
       const double m = 0.5 * (a + b);
       const double vm = value(m);
       if (vm >= level()) {
-        crossing(a, m, vm, b);
+        crossing(a, m, vm);
         return;
       }
     }
     frontUpper_ = vb;
   }
 
-  // d(lo) < level <= d(hi) = vhi: bisect to the depth tolerance, reach the level there, then
-  // go on with the rest of the piece up to `end` for the levels above.
-  void crossing(double lo, double hi, double vhi, double end) {
+  // d(lo) < level <= d(hi) = vhi: bisect to the depth tolerance and reach the level there; the
+  // levels above are searched from there on (top()).
+  void crossing(double lo, double hi, double vhi) {
     for (int i = 0; i < 200 && hi - lo > tolT_; ++i) {
       const double m = 0.5 * (lo + hi);
       const double vm = value(m);
@@ -133,7 +146,7 @@ class IntervalSearch {
     }
     reachAt(hi, vhi);
     frontUpper_ = vhi;
-    if (pending() && hi < end) piece(hi, end);
+    if (pending()) restart_ = hi;
   }
 
   BoundedDensity& d_;
@@ -142,6 +155,7 @@ class IntervalSearch {
   int count_;
   double reach_, valueTol_, tolT_, minLenT_;
   double frontUpper_ = kInf;  // an upper bound of d at the front, +inf when unknown
+  double restart_ = -kInf;    // where the search restarts after a crossing, or -inf
   CrossingResult r_;
   IntervalCrossingStats stats_;
 };

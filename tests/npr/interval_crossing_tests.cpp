@@ -86,7 +86,7 @@ TEST(IntervalCrossings, AShellThinnerThanAnySampleSpacingIsFoundWhereSamplingMis
   // A shell 0.004 thick (its level 0.5 is 0.002 thick) crossed by a ray: plain sampling (the
   // thesis's search) with 20 and even 200 samples misses it; the bounds find its first crossing.
   ShellDensity shell({0.5, 0.5, 0.5}, 0.3, 0.002);
-  const Ray ray{{0, 0.62, 0.5}, {1, 0, 0}};
+  const Ray ray{{0, 0.553, 0.5}, {1, 0, 0}};
   const double T[] = {0.5};
   CrossingOptions sampling;
   sampling.method = CrossingMethod::Sampled;
@@ -97,7 +97,7 @@ TEST(IntervalCrossings, AShellThinnerThanAnySampleSpacingIsFoundWhereSamplingMis
   const CrossingResult r = findIntervalCrossings(shell, nullptr, ray, 0, 1, T, 1);
   ASSERT_EQ(r.level, 1);
   // first crossing: where the ray enters the sphere of radius 0.3 + 0.002 * 0.5
-  const double y = 0.12, rho = 0.3 + 0.001;
+  const double y = 0.053, rho = 0.3 + 0.001;
   EXPECT_NEAR(r.firstCrossing[0], 0.5 - std::sqrt(rho * rho - y * y), 1e-6);
 }
 

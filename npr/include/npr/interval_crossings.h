@@ -13,6 +13,8 @@
 //     than valueTolerance); a value at or above Tk brackets a crossing, which bisection refines
 //     to depthTolerance (t1 - t0);
 //   * otherwise the piece is halved, left half first.
+// After a crossing the levels above are searched from it to the end of the outermost piece, as
+// one new piece.
 // With a DensityBoundGrid the segment is first cut at the grid's cells, and every cell whose
 // precomputed bound lies below the lowest level still pending is skipped without evaluating
 // anything; the density is 0 outside the grid's support. Without a grid the whole segment is
