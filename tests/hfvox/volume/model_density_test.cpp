@@ -91,6 +91,30 @@ TEST(ModelDensity, AFourDimensionalObjectTakesTheTimeAsX4) {
   EXPECT_GE(b.hi, 0.75);
 }
 
+TEST(ModelDensity, OutsideItsSupportBoxTheDensityIsZeroAndBoundsSaySo) {
+  DensitySpec spec;
+  spec.field = true;
+  spec.bounded = true;
+  spec.support = {{-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}};
+  const ModelDensityField ball = field(kBall, spec);
+  auto d = ball.make_density();
+  EXPECT_DOUBLE_EQ(d->value({0.5, 0, 0}), 0.75);  // on the face: inside
+  EXPECT_DOUBLE_EQ(d->value({0.6, 0, 0}), 0.0);
+  const npr::DensityBound outside = d->bound({{0.6, 0, 0}, {2, 1, 1}});
+  EXPECT_EQ(outside.lo, 0.0);
+  EXPECT_EQ(outside.hi, 0.0);
+  const npr::DensityBound across = d->bound({{0.25, -0.1, -0.1}, {2, 0.1, 0.1}});
+  EXPECT_EQ(across.lo, 0.0);  // the part outside
+  EXPECT_GE(across.hi, d->value({0.25, 0, 0}));
+  EXPECT_LT(across.hi, 1.0);  // bounded over the part inside only (f = 1 only at the centre)
+  const npr::DensityBoundGrid* grid = ball.bound_grid(4, 2);
+  ASSERT_NE(grid, nullptr);
+  EXPECT_EQ(ball.bound_grid(8, 1), grid);  // built once
+  EXPECT_EQ(grid->cellsPerAxis(), 4);
+  EXPECT_GE(grid->cell(1, 1, 1).hi, 1.0 - 1e-12);  // the cell at the centre holds f = 1
+  EXPECT_EQ(field(kBall, DensitySpec{}).bound_grid(4, 1), nullptr);  // no support, no grid
+}
+
 TEST(ModelDensity, ASpecTheObjectCannotMeetIsRefusedNamingFileAndObject) {
   DensitySpec spec;
   spec.attribute = 2;
