@@ -229,4 +229,32 @@ if(HFNPR_TEST_POVRAY)
     --message "Parse Error: huge8.df3: volume of 65535 x 65535 x 65535 = 281462092005375 samples exceeds the limit of 268435456 samples")
   bad_scene(WithATruncatedStockDf3 stock_truncated_df3.pov --make stock_truncated cut8.df3
     --message "Parse Error: cut8.df3: stock DF3 of 8 x 8 x 8 needs 512, 1024 or 2048 bytes of samples (8, 16 or 32-bit) but has 294 (truncated?)")
+  # The hyperfun pattern (issue 14): the model file, its object and every keyword's value.
+  bad_scene(WithAHyperfunModelWithASyntaxError hyperfun_syntax_error.pov --copy ${IN}/unclosed_parenthesis.hf
+    --message "hyperfun_syntax_error.pov' line"
+    --message "Parse Error: hyperfun \"unclosed_parenthesis.hf\":" --message "unclosed_parenthesis.hf:3:20: error: expected ')' to close the parenthesis")
+  bad_scene(WithAHyperfunModelThatIsNowhere hyperfun_missing_file.pov
+    --message "Parse Error: hyperfun \"no_such_model.hf\": cannot find the model file (looked in the scene's folder and the library path)")
+  bad_scene(WithAHyperfunObjectTheFileLacks hyperfun_unknown_object.pov
+    --message "Parse Error: hyperfun \"steam.hf\":" --message "no_such_object")
+  bad_scene(WithAHyperfunAttributeTheObjectLacks hyperfun_attribute_out_of_range.pov
+    --message "Parse Error: hyperfun \"steam.hf\":" --message "object 'my_model' has attributes s[1..3] only, not s[5]")
+  bad_scene(WithHyperfunAttributeAndField hyperfun_attribute_and_field.pov
+    --message "Parse Error: hyperfun \"steam.hf\": 'attribute' and 'field' exclude each other")
+  bad_scene(WithAHyperfunTimeForAThreeDimensionalObject hyperfun_time_without_x4.pov
+    --message "Parse Error: hyperfun \"steam.hf\":" --message "object 'my_model' has x[3], so it has no time coordinate for 'time'")
+  bad_scene(WithAHyperfunTwoDimensionalObject hyperfun_two_dimensional.pov --copy ${IN}/two_dimensional.hf
+    --message "Parse Error: hyperfun \"two_dimensional.hf\":" --message "object 'my_model' has x[2]; a density needs x[3], or x[4] with x[4] the time")
+  bad_scene(WithAHyperfunBboxOutOfOrder hyperfun_empty_bbox.pov
+    --message "Parse Error: hyperfun: bbox <-8, 8, -8>, <8, -8, 8>: the first corner must be below the second on every axis")
+  bad_scene(WithAnEmptyHyperfunRange hyperfun_empty_range.pov
+    --message "Parse Error: hyperfun: range 0.25, 0.25: LO must be below HI")
+  bad_scene(WithAHyperfunToleranceOfZero hyperfun_zero_tolerance.pov
+    --message "Parse Error: hyperfun: tolerance must be above 0 and below 1 (a density), not 0")
+  bad_scene(WithAHyperfunGridAbove256 hyperfun_huge_grid.pov --memory-mb 2000
+    --message "Parse Error: hyperfun: grid must be a whole number from 1 to 256, not 1000")
+  bad_scene(WithAnUnclosedHyperfunParameterList hyperfun_unclosed_parameters.pov
+    --message "Parse Error: hyperfun: parameters: expected ',' or '>' after parameter 2")
+  bad_scene(WithAFractionalHyperfunAttribute hyperfun_fractional_attribute.pov
+    --message "Parse Error: hyperfun: attribute must be a whole number from 1 to 1000000, not 1.5")
 endif()

@@ -1,0 +1,7 @@
+// tests/bad: a range whose LO is not below HI.
+#version 3.7;
+camera { location <0, 0, -30> look_at 0 }
+box { -8, 8 pigment { rgbt 1 } hollow
+  interior { media {
+    npr_threshold { [0.1 rgb 1] }
+    density { hyperfun "steam.hf" range 0.25, 0.25 } } } }

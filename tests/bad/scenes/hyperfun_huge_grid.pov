@@ -1,0 +1,7 @@
+// tests/bad: a bound grid above 256 cells per axis.
+#version 3.7;
+camera { location <0, 0, -30> look_at 0 }
+box { -8, 8 pigment { rgbt 1 } hollow
+  interior { media {
+    npr_threshold { [0.1 rgb 1] }
+    density { hyperfun "steam.hf" bbox -8, 8 grid 1000 } } } }
