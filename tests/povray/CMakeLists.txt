@@ -132,3 +132,44 @@ add_test(NAME threshold.outline_lies_on_the_level_boundaries
           ${CMAKE_CURRENT_SOURCE_DIR}/strokes_cone.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
           $<TARGET_FILE:imgdark> ${CONE_SCENES} ${POVRAY_TEST_OUT}/outline_cone)
 set_tests_properties(threshold.outline_lies_on_the_level_boundaries PROPERTIES LABELS "povray;threshold")
+
+# The hyperfun density (issue 14): a HyperFun model drawn without voxels.
+set(HYPERFUN_SCENES ${CMAKE_CURRENT_SOURCE_DIR}/hyperfun)
+set(ACCURACY_DIR ${CMAKE_SOURCE_DIR}/bench/accuracy)
+add_test(NAME hyperfun.pattern_values_equal_hfvox_eval_through_transformations_and_in_time
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hyperfun_values.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:hfvox>
+          ${HYPERFUN_SCENES} ${CMAKE_SOURCE_DIR}/models ${POVRAY_TEST_OUT}/hyperfun_values)
+# The cone d = 1 - 2r as a HyperFun model: level k is the disc of radius 1 - Tk (measured with
+# the accuracy benchmark's level_error, so only with the benchmarks built).
+if(HFNPR_BUILD_BENCH)
+add_test(NAME hyperfun.cone_levels_equal_the_closed_form_except_where_a_border_crosses_the_pixel
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hyperfun_closed_form.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:accuracy_level_error>
+          ${ACCURACY_DIR}/cone_accuracy.pov ${ACCURACY_DIR} ${POVRAY_TEST_OUT}/hyperfun_cone 3 0.2,0.5,0.8 240
+          Declare=Acc_Direct=1)
+# thin_shell.hf: a level 0.004 units thick (less than a voxel of a 200^3 grid of its box).
+add_test(NAME hyperfun.a_level_thinner_than_a_voxel_is_drawn_whole
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hyperfun_closed_form.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:accuracy_level_error>
+          ${ACCURACY_DIR}/shell_accuracy.pov ${ACCURACY_DIR} ${POVRAY_TEST_OUT}/hyperfun_shell 1 0.398 240)
+set_tests_properties(
+  hyperfun.cone_levels_equal_the_closed_form_except_where_a_border_crosses_the_pixel
+  hyperfun.a_level_thinner_than_a_voxel_is_drawn_whole
+  PROPERTIES LABELS "povray;hyperfun")
+endif()
+add_test(NAME hyperfun.strokes_on_the_function_lie_on_the_level_contours
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/strokes_cone.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
+          $<TARGET_FILE:imgdark> ${CONE_SCENES} ${POVRAY_TEST_OUT}/hyperfun_strokes
+          +L${ACCURACY_DIR} Declare=Cone_Direct=1)
+add_test(NAME hyperfun.the_steam_cartoon_on_the_function_is_the_same_at_one_and_two_threads
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/same_picture.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
+          $<TARGET_FILE:imgcmp> ${CMAKE_SOURCE_DIR}/scenes/steam_direct.pov ${POVRAY_TEST_OUT}/hyperfun_threads
+          "+WT1 +W96 +H72" "+WT2 +W96 +H72")
+add_test(NAME hyperfun.as_a_stock_media_density_and_a_pigment_it_draws_what_the_same_function_draws
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/same_picture.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
+          $<TARGET_FILE:imgcmp> ${CONE_SCENES}/hyperfun_stock.pov ${POVRAY_TEST_OUT}/hyperfun_stock
+          "+L${ACCURACY_DIR} Declare=Stock_Hyperfun=1" "Declare=Stock_Hyperfun=0")
+set_tests_properties(
+  hyperfun.pattern_values_equal_hfvox_eval_through_transformations_and_in_time
+  hyperfun.strokes_on_the_function_lie_on_the_level_contours
+  hyperfun.the_steam_cartoon_on_the_function_is_the_same_at_one_and_two_threads
+  hyperfun.as_a_stock_media_density_and_a_pigment_it_draws_what_the_same_function_draws
+  PROPERTIES LABELS "povray;hyperfun")

@@ -1,8 +1,10 @@
 // npr_strokes on the analytic cone volume (d = 1 - 2r in the unit cube, scaled to [-1,1]^3):
 // level k is a ball of radius 1 - Tk, so the orthographic camera sees circles of radius 0.8
-// and 0.5 (80 and 50 pixels at 240x240), drawn as black strokes on white.
+// and 0.5 (80 and 50 pixels at 240x240), drawn as black strokes on white. Cone_Direct=1 draws
+// bench/accuracy/cone.hf (+L that folder) as a hyperfun density instead of the volume.
 #version 3.7;
 #ifndef (Cone_Bands) #declare Cone_Bands = 0; #end
+#ifndef (Cone_Direct) #declare Cone_Direct = 0; #end
 camera { orthographic location <0, 0, -5> look_at <0, 0, 0> right x * 2.4 up y * 2.4 }
 background { rgb 1 }
 box { 0, 1
@@ -18,7 +20,11 @@ box { 0, 1
       #if (Cone_Bands)
       npr_threshold { [0.2 rgb <1, 0.8, 0.8>] [0.5 rgb <1, 0.6, 0.6>] }
       #end
-      density { density_file df3 "cone.df3" interpolate 1 }
+      #if (Cone_Direct)  // the same field as a HyperFun model, drawn without voxels
+        density { hyperfun "cone.hf" field bbox 0, 1 }
+      #else
+        density { density_file df3 "cone.df3" interpolate 1 }
+      #end
     }
   }
   translate -0.5 scale 2

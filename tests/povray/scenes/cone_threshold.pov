@@ -2,13 +2,15 @@
 // d = 1 - 2r around the centre of its unit cube, scaled here to [-1, 1]^3, so level k (d >= Tk)
 // is a ball of radius 1 - Tk and an orthographic camera sees discs of that radius.
 // Declare Cone_File (default "cone.df3"), Cone_Interpolate (default 1) and Cone_Crossing
-// (0 exact, N > 0: sampled N) on the command line.
+// (0 exact, N > 0: sampled N) on the command line; Cone_Direct=1 draws bench/accuracy/cone.hf
+// (+L that folder) as a hyperfun density instead of the volume.
 #version 3.7;
 #ifndef (Cone_File) #declare Cone_File = "cone.df3"; #end
 #ifndef (Cone_Interpolate) #declare Cone_Interpolate = 1; #end
 #ifndef (Cone_Crossing) #declare Cone_Crossing = 0; #end
 #ifndef (Cone_Lights) #declare Cone_Lights = 0; #end
 #ifndef (Cone_Scattering) #declare Cone_Scattering = 0; #end
+#ifndef (Cone_Direct) #declare Cone_Direct = 0; #end
 
 camera { orthographic location <0, 0, -5> look_at <0, 0, 0> right x * 2.4 up y * 2.4 }
 background { rgb <0, 0, 0.5> }
@@ -30,7 +32,11 @@ box { 0, 1
         [0.8 rgb 1.0]
         #if (Cone_Crossing > 0) crossing sampled Cone_Crossing #else crossing exact #end
       }
-      density { density_file df3 Cone_File interpolate Cone_Interpolate }
+      #if (Cone_Direct)  // the same field as a HyperFun model, drawn without voxels
+        density { hyperfun "cone.hf" field bbox 0, 1 }
+      #else
+        density { density_file df3 Cone_File interpolate Cone_Interpolate }
+      #end
     }
   }
   translate -0.5 scale 2
