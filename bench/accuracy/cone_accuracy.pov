@@ -4,11 +4,15 @@
 // that radius. Level k is drawn in grey k/3 over a blue background, so the level image is
 // recoverable from the PNG (render with File_Gamma=1.0).
 // Declare on the command line: Acc_File (default "vol.df3"), Acc_Interpolate (0, 1, 2;
-// default 2) and Acc_Crossing (0 exact, N > 0: crossing sampled N; default 0).
+// default 2) and Acc_Crossing (0 exact, N > 0: crossing sampled N; default 0); Acc_Direct=1
+// draws the model itself (`hyperfun "cone.hf"`, no volume; +L bench/accuracy) instead, with
+// Acc_Tolerance (default 1e-4) as its value tolerance.
 #version 3.7;
 #ifndef (Acc_File) #declare Acc_File = "vol.df3"; #end
 #ifndef (Acc_Interpolate) #declare Acc_Interpolate = 2; #end
 #ifndef (Acc_Crossing) #declare Acc_Crossing = 0; #end
+#ifndef (Acc_Direct) #declare Acc_Direct = 0; #end
+#ifndef (Acc_Tolerance) #declare Acc_Tolerance = 1e-4; #end
 
 global_settings { assumed_gamma 1.0 }
 camera { orthographic location <0, 0, -5> look_at <0, 0, 0> right x * 2.4 up y * 2.4 }
@@ -28,7 +32,11 @@ box { <0, 0, -0.3>, 1
         [0.8 rgb 1]
         #if (Acc_Crossing > 0) crossing sampled Acc_Crossing #else crossing exact #end
       }
-      density { density_file df3 Acc_File interpolate Acc_Interpolate }
+      #if (Acc_Direct)
+        density { hyperfun "cone.hf" field bbox 0, 1 tolerance Acc_Tolerance }
+      #else
+        density { density_file df3 Acc_File interpolate Acc_Interpolate }
+      #end
     }
   }
   translate -0.5 scale 2

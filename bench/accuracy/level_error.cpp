@@ -2,6 +2,7 @@
 //
 //   level_error LEVELS TEST.png REF.png
 //   level_error LEVELS TEST.png --cone T1,T2,...
+//   level_error LEVELS TEST.png --cone-borders T1,T2,...
 //
 // A pixel's level is read from its colour: grey g (r = g = b) is level round(g LEVELS / 255)
 // (the accuracy scenes draw level k in grey k/LEVELS with File_Gamma=1.0), anything else (the
@@ -18,6 +19,9 @@
 //                         image diagonal;
 //   disc_radius_error_px  (--cone only, else "-") the largest |r - (1 - Tk)| in pixels, r being
 //                         each level's radius from its pixel count (as tests/povray's cone test).
+// With --cone-borders it prints "off_border differing" instead: how many pixels differ from the
+// closed form although no level's border circle passes through them (their square lies wholly
+// inside or outside every disc), and how many differ in all.
 #include <OpenImageIO/imagebuf.h>
 
 #include <algorithm>
@@ -139,11 +143,33 @@ double regionDisplacement(const LevelImage& a, const LevelImage& b, int k) {
   return worst;
 }
 
+// The differing pixels of the cone's level image that no border circle (radius 1 - Tk, scene
+// units, 2.4 across the image) passes through.
+std::size_t differingOffBorder(const LevelImage& test, const LevelImage& ref, const std::vector<double>& thresholds) {
+  const double pxPerUnit = test.width / 2.4;
+  std::size_t count = 0;
+  for (int y = 0; y < test.height; ++y)
+    for (int x = 0; x < test.width; ++x) {
+      const std::size_t i = std::size_t(y) * test.width + x;
+      if (test.level[i] == ref.level[i]) continue;
+      // the pixel's square, relative to the image centre, in scene units
+      const double x0 = (x - test.width / 2.0) / pxPerUnit, x1 = x0 + 1 / pxPerUnit;
+      const double y0 = (y - test.height / 2.0) / pxPerUnit, y1 = y0 + 1 / pxPerUnit;
+      const double nx = x0 > 0 ? x0 : (x1 < 0 ? -x1 : 0), ny = y0 > 0 ? y0 : (y1 < 0 ? -y1 : 0);
+      const double near = std::hypot(nx, ny);
+      const double far = std::hypot(std::max(std::fabs(x0), std::fabs(x1)), std::max(std::fabs(y0), std::fabs(y1)));
+      bool onBorder = false;
+      for (double T : thresholds) onBorder |= near <= 1 - T && 1 - T <= far;
+      count += !onBorder;
+    }
+  return count;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 4 && argc != 5) {
-    std::fprintf(stderr, "usage: level_error LEVELS TEST.png REF.png | level_error LEVELS TEST.png --cone T1,T2,...\n");
+    std::fprintf(stderr, "usage: level_error LEVELS TEST.png REF.png | level_error LEVELS TEST.png --cone[-borders] T1,T2,...\n");
     return 2;
   }
   const int levels = std::atoi(argv[1]);
@@ -153,11 +179,12 @@ int main(int argc, char** argv) {
   }
   LevelImage test, ref;
   if (!readLevels(argv[2], levels, test)) return 1;
-  const bool cone = std::string(argv[3]) == "--cone";
+  const bool borders = std::string(argv[3]) == "--cone-borders";
+  const bool cone = borders || std::string(argv[3]) == "--cone";
   std::vector<double> thresholds;
   if (cone) {
     if (argc != 5) {
-      std::fprintf(stderr, "level_error: --cone needs the thresholds T1,T2,...\n");
+      std::fprintf(stderr, "level_error: %s needs the thresholds T1,T2,...\n", argv[3]);
       return 2;
     }
     std::stringstream in(argv[4]);
@@ -192,6 +219,10 @@ int main(int argc, char** argv) {
   }
   std::size_t differing = 0;
   for (std::size_t i = 0; i < test.level.size(); ++i) differing += test.level[i] != ref.level[i];
+  if (borders) {
+    std::printf("%zu %zu\n", differingOffBorder(test, ref, thresholds), differing);
+    return 0;
+  }
   double displacement = 0;
   for (int k = 1; k <= levels; ++k) displacement = std::max(displacement, regionDisplacement(test, ref, k));
   std::printf("%.6f %.3f ", double(differing) / double(test.level.size()), displacement);

@@ -7,6 +7,8 @@ if(HFNPR_BUILD_POVRAY)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/strokes_cost.sh ${HFNPR_POVRAY_BIN} ${HFNPR_VOLUMES_DIR}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/effects.sh ${HFNPR_POVRAY_BIN} ${STOCK_POVRAY_FOR_BENCH}
             $<TARGET_FILE:hfvox> ${HFNPR_VOLUMES_DIR} ${HFNPR_POVRAY_PRISTINE}/distribution/scenes
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/direct_vs_voxels.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:hfvox>
+            ${HFNPR_VOLUMES_DIR}
     USES_TERMINAL VERBATIM)
   add_dependencies(bench-render povray hfvox volume_steam)
 endif()
