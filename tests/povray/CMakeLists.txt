@@ -122,6 +122,26 @@ hfnpr_golden_test(cylinder cylinder.pov cylinder_smooth)
 hfnpr_golden_test(steam_strokes steam_strokes.pov steam)
 hfnpr_golden_test(steam_strokes_with_bands steam_strokes.pov steam Declare=Steam_Bands=1)
 hfnpr_golden_test(two_plumes two_plumes.pov steam)
+# Stroke styles (issue 16): the steam with each style, and `colour auto` over a red and blue wall.
+set(STEAM_STYLES taper jitter pencil ink chalk image_brush)
+foreach(style IN LISTS STEAM_STYLES)
+  list(FIND STEAM_STYLES ${style} index)
+  math(EXPR number "${index} + 1")
+  hfnpr_golden_test(steam_strokes_${style} steam_brushes.pov steam Declare=Steam_Style=${number})
+endforeach()
+hfnpr_golden_test(steam_strokes_colour_auto steam_colour_auto.pov steam)
+hfnpr_golden_test(steam_bands_and_strokes_colour_auto steam_colour_auto.pov steam Declare=Steam_Bands=1)
+add_test(NAME strokes.colour_auto_over_a_red_and_blue_wall_is_the_smoke_over_each_by_the_formula
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/colour_auto_wall.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:imgsmoke>
+          ${CMAKE_SOURCE_DIR}/scenes ${HFNPR_VOLUMES_DIR} ${POVRAY_TEST_OUT}/colour_auto_wall)
+set_tests_properties(strokes.colour_auto_over_a_red_and_blue_wall_is_the_smoke_over_each_by_the_formula
+  PROPERTIES LABELS "povray;strokes")
+add_test(NAME strokes.brushes_and_jitter_give_the_same_image_at_any_thread_count
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/same_picture.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
+          $<TARGET_FILE:imgcmp> ${CONE_SCENES}/cone_brushes.pov ${POVRAY_TEST_OUT}/brushes_threads
+          "+WT1" "+WT3")
+set_tests_properties(strokes.brushes_and_jitter_give_the_same_image_at_any_thread_count PROPERTIES LABELS "povray;strokes")
+
 # The realistic steam of Figure 12a (stock media, emission only: the thesis settings take
 # half an hour at this size and are measured by bench/render instead).
 hfnpr_golden_test(steam_realistic_emission steam_realistic.pov steam Declare=Steam_Emission_Only=1)
@@ -132,6 +152,24 @@ add_test(NAME threshold.outline_lies_on_the_level_boundaries
           ${CMAKE_CURRENT_SOURCE_DIR}/strokes_cone.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
           $<TARGET_FILE:imgdark> ${CONE_SCENES} ${POVRAY_TEST_OUT}/outline_cone)
 set_tests_properties(threshold.outline_lies_on_the_level_boundaries PROPERTIES LABELS "povray;threshold")
+
+# Lit cartoon levels (npr_threshold lit { }, npr_casts_shadow) on analytic balls: tones, cast
+# shadows and the wall's shadow against their closed form; tones 1, mirrored light, threads.
+function(hfnpr_lit_test name case)
+  add_test(NAME threshold.lit_${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lit_spheres.sh ${HFNPR_POVRAY_BIN} $<TARGET_FILE:make_volume>
+            $<TARGET_FILE:lit_check> $<TARGET_FILE:imgcmp> ${CONE_SCENES} ${POVRAY_TEST_OUT}/lit_${case} ${case})
+  set_tests_properties(threshold.lit_${name} PROPERTIES LABELS "povray;threshold;lit_levels")
+endfunction()
+hfnpr_lit_test(two_tones_on_a_sphere_change_at_the_closed_form_terminator tones2)
+hfnpr_lit_test(four_tones_on_a_sphere_follow_the_closed_form_of_n_dot_l tones4)
+hfnpr_lit_test(tones_of_a_function_density_follow_the_closed_form function)
+hfnpr_lit_test(a_second_sphere_casts_a_shadow_with_the_closed_form_outline shadow)
+hfnpr_lit_test(a_wall_gets_the_cartoon_shadow_only_with_npr_casts_shadow wall)
+hfnpr_lit_test(one_tone_is_the_unlit_cartoon_pixel_for_pixel one_tone)
+hfnpr_lit_test(the_mirrored_light_gives_the_mirrored_picture mirror)
+hfnpr_lit_test(cast_shadows_are_the_same_at_one_and_two_threads_with_antialiasing threads)
+hfnpr_lit_test(shadow_rays_are_traced_only_with_cast_shadows shadow_rays)
 
 # The hyperfun density (issue 14): a HyperFun model drawn without voxels.
 set(HYPERFUN_SCENES ${CMAKE_CURRENT_SOURCE_DIR}/hyperfun)
