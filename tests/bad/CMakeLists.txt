@@ -282,7 +282,7 @@ if(HFNPR_TEST_POVRAY)
   bad_scene(WithAHyperfunTimeForAThreeDimensionalObject hyperfun_time_without_x4.pov
     --message "Parse Error: hyperfun \"steam.hf\":" --message "object 'my_model' has x[3], so it has no time coordinate for 'time'")
   bad_scene(WithAHyperfunTwoDimensionalObject hyperfun_two_dimensional.pov --copy ${IN}/two_dimensional.hf
-    --message "Parse Error: hyperfun \"two_dimensional.hf\":" --message "object 'my_model' has x[2]; a density needs x[3], or x[4] with x[4] the time")
+    --message "Parse Error: hyperfun \"two_dimensional.hf\":" --message "object 'my_model' has x[2]" --message "a density needs x[3], or x[4] with x[4] the time")
   bad_scene(WithAHyperfunBboxOutOfOrder hyperfun_empty_bbox.pov
     --message "Parse Error: hyperfun: bbox <-8, 8, -8>, <8, -8, 8>: the first corner must be below the second on every axis")
   bad_scene(WithAnEmptyHyperfunRange hyperfun_empty_range.pov

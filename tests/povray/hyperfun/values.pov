@@ -2,7 +2,8 @@
 // the parser (hyperfun_values.sh compares them with hfvox eval): per line the point P in the
 // scene, the model point Q = P through the inverse of the pattern's transformation, then the
 // values of F (s[1], with parameters), G (s[2] over the range -1..1), H (the field f), and of
-// smoke4d.hf at time 0.3 (S) and at the clock (C).
+// smoke4d.hf at time 0.3 (S) and at the clock (C), and the clock as POV-Ray holds it (a single-precision
+// float: +K0.7 is 0.699999988).
 #version 3.7;
 #include "transforms.inc"
 #declare Tr = transform { scale <2, 1.5, 0.5> rotate <10, 30, -20> translate <1, -0.5, 0.25> }
@@ -17,7 +18,7 @@
   #declare Q = vinv_transform(P, Tr);
   #write (Out, vstr(3, P, " ", 0, 17), " ", vstr(3, Q, " ", 0, 17), " ",
           str(F(P.x, P.y, P.z), 0, 17), " ", str(G(P.x, P.y, P.z), 0, 17), " ", str(H(P.x, P.y, P.z), 0, 17), " ",
-          str(S(P.x, P.y, P.z), 0, 17), " ", str(C(P.x, P.y, P.z), 0, 17), "\n")
+          str(S(P.x, P.y, P.z), 0, 17), " ", str(C(P.x, P.y, P.z), 0, 17), " ", str(clock, 0, 17), "\n")
 #end
 #fclose Out
 camera { location -5 look_at 0 }
