@@ -35,8 +35,9 @@
 #
 # Defaults: --build <repo>/build, --povray <build>/bin/povray, --out <repo>/out. --quick: the
 # cone and the steam only, resolutions 50 and 100 (the steam's reference at 200), df3-8 and
-# df3-float, interpolate 1 and 2, crossing exact, sampled 10 and 40, smaller images; files
-# accuracy_quick*.csv/.png. Exits non-zero when a step fails or an error measure is missing.
+# df3-float, interpolate 1 and 2, crossing exact, sampled 10 and 40, smaller images, the close-up
+# at 100 only and the thin shell at 200 only; files accuracy_quick*.csv/.png. Exits non-zero
+# when a step fails or an error measure is missing.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../.." && pwd)
@@ -63,11 +64,12 @@ command -v oiiotool >/dev/null || { echo "run.sh: oiiotool is missing (Debian pa
 
 if ((quick)); then
   models=(cone steam) resolutions=(50 100) formats=(df3-8 df3-float) interps=(1 2) crossings=(0 10 40)
-  model_ref_res=200 cone_size=120 model_w=160 model_h=120 name=accuracy_quick shell_resolutions=(100 200)
+  model_ref_res=200 cone_size=120 model_w=160 model_h=120 name=accuracy_quick shell_resolutions=(200) closeup_resolutions=(100)
 else
   models=(cone steam thinsmoke) resolutions=(50 100 200 400) formats=(df3-8 df3-16 df3-32 df3-float)
   interps=(0 1 2) crossings=(0 5 10 20 40 80)
   model_ref_res=400 cone_size=240 model_w=320 model_h=240 name=accuracy shell_resolutions=(100 200 400)
+  closeup_resolutions=("${resolutions[@]}")
 fi
 mkdir -p "$out"
 work=$(mktemp -d "${TMPDIR:-/tmp}/hfnpr-accuracy.XXXXXX")
@@ -146,7 +148,7 @@ closeup() {
   direct closeup_tight 1e-7 Declare=Acc_Closeup=1
   ref=$img
   echo "source,differing_share,max_displacement_px" >"$work/closeup.csv"
-  for res in $(printf '%s\n' "${resolutions[@]}" "$model_ref_res" | sort -n -u); do
+  for res in "${closeup_resolutions[@]}"; do
     render "$res" df3-float 2 0 Declare=Acc_Closeup=1
     mv "$img" "$work/closeup_$res.png"
     read -r share disp _ < <("$level_error" "$levels" "$work/closeup_$res.png" "$ref")
