@@ -2,6 +2,7 @@
 // docs/strokes-gallery.md). Steam_Style picks one (default 0):
 //   0 plain   1 taper   2 jitter   3 pencil   4 ink   5 chalk   6 image brush (brushes/bristle.png)
 //
+//   hfvox voxelize models/steam.hf -o steam.df3 --res 200 --bbox -8,-8,-8,8,8,8 --format df3-float --range 0,0.25
 //   povray +L<folder of steam.inc> scenes/steam_brushes.pov Declare=Steam_Style=3 +W640 +H480
 #version 3.7;
 #include "steam.inc"

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "media_style_levels.h"
 #include "npr/lit_tones.h"
 
 namespace npr {
@@ -73,7 +74,9 @@ std::string MediaStyle::finalize() {
   if (!threshold && !strokes) return "media has no npr block";
   if (castsShadow && !threshold) return "npr_casts_shadow needs an npr_threshold block in the same media";
   if (threshold) {
-    std::string e = checkEntries(threshold->entries, "npr_threshold");
+    std::string e = checkThresholdLevels(*threshold);  // auto, gradual (media_style_levels.cpp)
+    if (!e.empty()) return e;
+    if (!autoPending()) e = checkEntries(threshold->entries, "npr_threshold");
     if (!e.empty()) return e;
     if (threshold->crossing.method == CrossingMethod::Sampled && threshold->crossing.samples < 1)
       return "npr_threshold: crossing sampled needs at least 1 sample, not " +
@@ -123,6 +126,8 @@ std::string MediaStyle::finalize() {
   thresholdLevelOf = threshold ? levelsOf(threshold->entries) : std::vector<int>(thresholds.size() + 1, 0);
   strokeLevelOf = strokes ? levelsOf(strokes->entries) : std::vector<int>(thresholds.size() + 1, 0);
   crossing = threshold ? threshold->crossing : CrossingOptions{};
+  crossing.maxWindow = std::max(crossing.maxWindow, blendWindow());
+  if (blendsLevels()) crossing.maxTolerance = kBlendMaxTolerance;
   static std::atomic<long> parsed{0};
   sequence = ++parsed;
   return "";
