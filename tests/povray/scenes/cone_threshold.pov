@@ -3,7 +3,8 @@
 // is a ball of radius 1 - Tk and an orthographic camera sees discs of that radius.
 // Declare Cone_File (default "cone.df3"), Cone_Interpolate (default 1) and Cone_Crossing
 // (0 exact, N > 0: sampled N) on the command line. Cone_Vdb=1 reads cone.vdb instead, an
-// OpenVDB grid of the same samples over [-1, 1]^3 (world coordinates: no transform).
+// OpenVDB grid of the same samples over [-1, 1]^3 (world coordinates: no transform);
+// Cone_Direct=1 draws bench/accuracy/cone.hf (+L that folder) as a hyperfun density instead.
 #version 3.7;
 #ifndef (Cone_Vdb) #declare Cone_Vdb = 0; #end
 #ifndef (Cone_File) #if (Cone_Vdb) #declare Cone_File = "cone.vdb"; #else #declare Cone_File = "cone.df3"; #end #end
@@ -11,6 +12,7 @@
 #ifndef (Cone_Crossing) #declare Cone_Crossing = 0; #end
 #ifndef (Cone_Lights) #declare Cone_Lights = 0; #end
 #ifndef (Cone_Scattering) #declare Cone_Scattering = 0; #end
+#ifndef (Cone_Direct) #declare Cone_Direct = 0; #end
 
 camera { orthographic location <0, 0, -5> look_at <0, 0, 0> right x * 2.4 up y * 2.4 }
 background { rgb <0, 0, 0.5> }
@@ -32,10 +34,14 @@ box { #if (Cone_Vdb) -1, 1 #else 0, 1 #end
         [0.8 rgb 1.0]
         #if (Cone_Crossing > 0) crossing sampled Cone_Crossing #else crossing exact #end
       }
-      density {
-        #if (Cone_Vdb) density_file vdb Cone_File #else density_file df3 Cone_File #end
-        interpolate Cone_Interpolate
-      }
+      #if (Cone_Direct)  // the same field as a HyperFun model, drawn without voxels
+        density { hyperfun "cone.hf" field bbox 0, 1 }
+      #else
+        density {
+          #if (Cone_Vdb) density_file vdb Cone_File #else density_file df3 Cone_File #end
+          interpolate Cone_Interpolate
+        }
+      #end
     }
   }
   #if (!Cone_Vdb) translate -0.5 scale 2 #end

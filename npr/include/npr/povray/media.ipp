@@ -23,6 +23,7 @@
 
 #include "npr/density_gradient.h"
 #include "npr/frame_record.h"
+#include "npr/interval_crossings.h"
 #include "npr/level_blend.h"
 #include "npr/local_maximum.h"
 #include "npr/lit_tones.h"
@@ -30,13 +31,15 @@
 #include "npr/pixel_footprint.h"
 #include "npr/threshold_crossings.h"
 #include "npr/vdb_crossing_finder.h"
+#include "npr/povray/hyperfun_pattern.h"
 
 namespace pov
 {
 
 // How one media's rays meet its density: either an exact search in a density file's voxels
-// (rays mapped into the file's unit cube by the density's transformations), or sampling with
-// refinement of POV-Ray's own density evaluation (any other density).
+// (rays mapped into the file's unit cube by the density's transformations), an exact search on a
+// hyperfun pattern's function (rays mapped into model space), or sampling with refinement of
+// POV-Ray's own density evaluation (any other density).
 class NprMediaBinding
 {
 	public:
@@ -68,10 +71,23 @@ class NprMediaBinding
 							transformsLastFirst.insert(transformsLastFirst.begin(), &(reinterpret_cast<const TRANS *>(w)->Trans));
 				}
 			}
+			// The same conditions for a hyperfun pattern, whose values never exceed 1.
+			if(density != NULL && density->Next == NULL && density->Type == HYPERFUN_PATTERN &&
+			   density->Vals.Npr_Hyperfun != NULL && Npr_IsIdentityMap(density->Blend_Map) &&
+			   density->Wave_Type == RAMP_WAVE && Npr_OnlyTransforms(density->Warps) &&
+			   (density->Frequency == 0.0 || (density->Frequency == 1.0 && density->Phase == 0.0)))
+			{
+				const Npr_Hyperfun_Pattern& pattern = *density->Vals.Npr_Hyperfun;
+				hyperfun = pattern.field;
+				hyperfunSearch = pattern.search;
+				hyperfunGrid = pattern.Grid(); // built now, at parse time, once per pattern
+				warps = density->Warps;
+			}
 			this->density = density;
 			if(std::getenv("HFNPR_STATS") != NULL)
 				std::fprintf(stderr, "hfnpr: npr media density: %s\n", finder ? "density file, exact voxel search" :
-				             vdbFinder ? "vdb grid, exact voxel search" : "general density, sampling with refinement");
+				             vdbFinder ? "vdb grid, exact voxel search" :
+				             hyperfun ? "hyperfun function, interval root isolation" : "general density, sampling with refinement");
 		}
 
 		npr::CrossingResult Find(const npr::MediaStyle& style, const Ray& ray, DBL depth, TraceThreadData *td) const
@@ -136,6 +152,14 @@ class NprMediaBinding
 				return vdbFinder->find(CubeRay(ray), t0, t1, thresholds, count, options);
 			if(finder)
 				return finder->find(CubeRay(ray), t0, t1, thresholds, count, options);
+			if(hyperfun && options.method == npr::CrossingMethod::Exact)
+			{
+				npr::IntervalCrossingOptions search = hyperfunSearch;
+				search.depthTolerance = options.tolerance;
+				search.reachTolerance = options.reachTolerance;
+				return npr::findIntervalCrossings(hyperfun->thread_density(), hyperfunGrid, CubeRay(ray), t0, t1,
+				                                  thresholds, count, search);
+			}
 			NprPigmentDensity f(density, td);
 			npr::Ray r;
 			r.origin = npr::Vec3{ray.Origin[X], ray.Origin[Y], ray.Origin[Z]};
@@ -186,8 +210,8 @@ class NprMediaBinding
 		bool IsExact() const { return finder || vdbFinder; }
 
 	private:
-		// The ray in the file's unit cube, through the density's transformations; the map is
-		// affine, so the ray parameter t is the same on both sides.
+		// The ray in the file's unit cube (or a hyperfun model's space), through the density's
+		// transformations; the map is affine, so the ray parameter t is the same on both sides.
 		npr::Ray CubeRay(const Ray& ray) const
 		{
 			npr::Ray r;
@@ -204,6 +228,9 @@ class NprMediaBinding
 		std::unique_ptr<npr::VolumeCrossingFinder> finder;
 		std::unique_ptr<npr::VdbCrossingFinder> vdbFinder;
 		std::unique_ptr<npr::VolumeGradient> gradient; // with the finder: its interpolant's gradient
+		std::shared_ptr<const hfvox::ModelDensityField> hyperfun; // a hyperfun pattern's model
+		npr::IntervalCrossingOptions hyperfunSearch;
+		const npr::DensityBoundGrid *hyperfunGrid = NULL;        // owned by the model
 		const WARP *warps = NULL;
 		std::vector<const TRANSFORM *> transformsLastFirst; // the warps' transformations, for normals
 		const PIGMENT *density = NULL;
