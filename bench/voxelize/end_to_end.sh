@@ -29,14 +29,16 @@ settings() {
   esac
 }
 
-# median wall seconds of `hfvox voxelize MODEL ARGS...` over $repeat runs
+# median wall seconds of `hfvox voxelize MODEL ARGS...` over $repeat runs (bash's clock, to the
+# microsecond: GNU time's %e has only 10 ms steps, and adaptive runs take tens of milliseconds)
 wall() {
   local model=$1; shift
-  local times=()
+  local times=() t0 t1
   for _ in $(seq "$repeat"); do
-    /usr/bin/time -f "%e" -o "$work/t" "$hfvox" voxelize "$model" -o "$work/v.df3" --format df3-float --quiet \
-      "$@" >/dev/null
-    times+=("$(cat "$work/t")")
+    t0=$EPOCHREALTIME
+    "$hfvox" voxelize "$model" -o "$work/v.df3" --format df3-float --quiet "$@" >/dev/null
+    t1=$EPOCHREALTIME
+    times+=("$(awk -v a="$t0" -v b="$t1" 'BEGIN {printf "%.6f", b - a}')")
   done
   printf '%s\n' "${times[@]}" | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'
 }

@@ -100,7 +100,7 @@ int run_slice(const std::vector<std::string>& args) {
   job.threads = threads;
   ProgressBar bar("hfvox slice " + prefix, grid.voxel_count(), sopt.quiet);
   job.progress = [&](double x) { bar.update(x); };
-  volume::DenseVolumeSink sink(vol);
+  volume::DenseVolumeSink sink(vol, true);
   const volume::VoxelizeStats st = voxelize_model(sm, model, job, sink);
   bar.finish();
   refuse_if_every_sample_failed(names.front(), st);

@@ -154,7 +154,7 @@ int run_voxelize(const std::vector<std::string>& args) {
       sink.write(outputs[f], "hfvox " + cmd);
     } else {
       npr::Volume vol(grid.res[0], grid.res[1], grid.res[2], volume::df3_format(format));
-      volume::DenseVolumeSink sink(vol);
+      volume::DenseVolumeSink sink(vol, true);
       // The file is written as the volume fills, z slab by z slab, while the workers go on.
       npr::Df3Writer writer(outputs[f], vol);
       job.samples_ready = [&](std::uint64_t n) { writer.writeSamples(n); };

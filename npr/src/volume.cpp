@@ -1,11 +1,32 @@
 #include "npr/volume.h"
 
+#include <sys/mman.h>
+
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <stdexcept>
 #include <string>
 
 namespace npr {
+
+namespace {
+
+// Fills `samples` with n zeros. A large volume asks the kernel for huge pages first (before any
+// page is touched): on a 200³ float volume the 4 KiB page faults of the first touch otherwise
+// cost more than sampling the steam adaptively.
+template <typename T>
+void zeroSamples(std::vector<T>& samples, std::size_t n) {
+  constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
+  samples.reserve(n);
+  const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(samples.data());
+  const std::uintptr_t end = begin + n * sizeof(T);
+  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1), last = end & ~(kHuge - 1);
+  if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);  // a hint
+  samples.assign(n, T(0));
+}
+
+}  // namespace
 
 int sampleBytes(SampleType type) {
   switch (type) {
@@ -47,10 +68,10 @@ Volume::Volume(int nx, int ny, int nz, const Df3Format& format) : format_(format
   nz_ = nz;
   const std::size_t n = sampleCount();
   switch (format.type) {
-    case SampleType::UInt8: u8_.assign(n, 0); break;
-    case SampleType::UInt16: u16_.assign(n, 0); break;
-    case SampleType::UInt32: u32_.assign(n, 0); break;
-    case SampleType::Float32: f32_.assign(n, 0.0f); break;
+    case SampleType::UInt8: zeroSamples(u8_, n); break;
+    case SampleType::UInt16: zeroSamples(u16_, n); break;
+    case SampleType::UInt32: zeroSamples(u32_, n); break;
+    case SampleType::Float32: zeroSamples(f32_, n); break;
   }
 }
 

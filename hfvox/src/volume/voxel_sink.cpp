@@ -7,6 +7,7 @@ void DenseVolumeSink::fill(int, const SampleBlock& b, double d) {
   npr::Volume one(1, 1, 1, volume_.format());
   one.setDensity(0, d);
   const std::uint32_t raw = one.raw(0);
+  if (raw == 0 && starts_zero_) return;  // culled empty space: the samples are +0 already
   for (int k = b.lo[2]; k < b.hi[2]; ++k)
     for (int j = b.lo[1]; j < b.hi[1]; ++j) {
       const std::size_t row = volume_.index(b.lo[0], j, k);

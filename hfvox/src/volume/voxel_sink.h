@@ -34,7 +34,9 @@ class VoxelSink {
 // The samples into a volume of the grid's size (any sample type).
 class DenseVolumeSink final : public VoxelSink {
  public:
-  explicit DenseVolumeSink(npr::Volume& volume) : volume_(volume) {}
+  // starts_zero: every sample of `volume` is still +0 (a new npr::Volume), so a block whose
+  // stored value is +0 need not be written (each sample belongs to one block, written once).
+  DenseVolumeSink(npr::Volume& volume, bool starts_zero) : volume_(volume), starts_zero_(starts_zero) {}
   npr::SampleType sample_type() const override { return volume_.type(); }
   void begin(int) override {}
   void fill(int worker, const SampleBlock& block, double d) override;
@@ -43,6 +45,7 @@ class DenseVolumeSink final : public VoxelSink {
 
  private:
   npr::Volume& volume_;
+  bool starts_zero_;
 };
 
 }  // namespace hfvox::volume

@@ -453,7 +453,7 @@ VoxelizeStats voxelize(const Model& model, const VoxelizeJob& job, npr::Volume& 
   const auto& res = job.grid.res;
   if (out.nx() != res[0] || out.ny() != res[1] || out.nz() != res[2])
     throw std::invalid_argument("voxelize: the volume's size differs from the grid's");
-  DenseVolumeSink sink(out);
+  DenseVolumeSink sink(out, false);  // `out` may hold samples of an earlier use
   return voxelize(model, job, sink);
 }
 
