@@ -95,6 +95,19 @@ void AtomicFile::write(const void* data, std::size_t size) {
     if (w <= 0) fail(path_, "write failed", w < 0 ? errno : ENOSPC);
     done += std::size_t(w);
   }
+  startWriteback(size);
+}
+
+// Large files: start writing each 8 MiB to disk as soon as it is in the page cache
+// (asynchronously), so that commit()'s fsync waits only for the last part instead of the whole
+// file (32 MB take about 30-50 ms to reach this machine's disk). A hint: where it is not
+// supported, fsync does all the work, as before.
+void AtomicFile::startWriteback(std::size_t size) {
+  constexpr std::uint64_t kChunk = std::uint64_t(8) << 20;
+  written_ += size;
+  if (written_ - writebackFrom_ < kChunk) return;
+  ::sync_file_range(fd_, off64_t(writebackFrom_), off64_t(written_ - writebackFrom_), SYNC_FILE_RANGE_WRITE);
+  writebackFrom_ = written_;
 }
 
 void AtomicFile::commit() {

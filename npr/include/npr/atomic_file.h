@@ -11,6 +11,7 @@
 #define NPR_ATOMIC_FILE_H
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 
 namespace npr {
@@ -37,8 +38,11 @@ class AtomicFile {
   static std::string temporaryPrefix(const std::string& path);
 
  private:
+  void startWriteback(std::size_t size);
+
   std::string path_, dir_, namedTemp_, writePath_;
   int fd_ = -1;
+  std::uint64_t written_ = 0, writebackFrom_ = 0;  // bytes written; the first not yet sent to disk
   bool unnamed_ = false;
   bool committed_ = false;
 };
