@@ -249,5 +249,15 @@ TEST(IntervalBounds, AConstantFoldedToNaNBoundsWhatThePointEvaluatorGives) {
                  0, opt);
 }
 
+// Found by fuzz_interval (fuzz/regressions/fuzz_interval/noise_at_huge_coordinates): beyond 2^52
+// a lattice cell's corner k + 1 equals k, and the noise's loop over the box's cells never ended.
+TEST(IntervalLibraryCalls, NoiseOverABoxBeyondTwoToThe52IsItsDocumentedRange) {
+  const std::string source =
+      "my_model(x[3], a[1]) {\narray p[3];\np = [x[1], x[2], x[3]];\nmy_model = hfA_NoiseP(p);\n}\n";
+  const auto r = bounds(source, {{1e16, 1e16 + 2}, {-1e17, -1e17}, {3e16, 3e16}});
+  EXPECT_LE(r[0].lo, -1.0);
+  EXPECT_GE(r[0].hi, 1.0);
+}
+
 }  // namespace
 }  // namespace hfvox::test

@@ -104,18 +104,25 @@ Interval piece_range(const Piece& p) {
 Interval gradient_noise_range(const NoiseTables& tables, const Interval* box) {
   const Interval all{-1.0, 1.0};
   if (!all_finite(box, 3)) return all;  // gradient_noise answers 0 there
+  // Beyond 2^52 a cell's corner k + 1 is not representable apart from k (found by fuzz_interval:
+  // a loop over such cells never ended): the documented range answers there.
+  constexpr double kExactCells = 4503599627370496.0;
   double first[3], cells = 1;
+  long count[3];
   for (int i = 0; i < 3; ++i) {
+    if (!(std::fabs(box[i].lo) < kExactCells && std::fabs(box[i].hi) < kExactCells)) return all;
     first[i] = std::floor(box[i].lo);
     cells *= std::floor(box[i].hi) - first[i] + 1;
   }
   if (!(cells <= kMaxCells)) return all;
+  for (int i = 0; i < 3; ++i) count[i] = long(std::floor(box[i].hi) - first[i]) + 1;
   Interval n;
   bool any = false;
   Piece p;
-  for (double kz = first[2]; kz <= box[2].hi; ++kz)
-    for (double ky = first[1]; ky <= box[1].hi; ++ky)
-      for (double kx = first[0]; kx <= box[0].hi; ++kx) {
+  for (long cz = 0; cz < count[2]; ++cz)
+    for (long cy = 0; cy < count[1]; ++cy)
+      for (long cx = 0; cx < count[0]; ++cx) {
+        const double kx = first[0] + double(cx), ky = first[1] + double(cy), kz = first[2] + double(cz);
         const double k[3] = {kx, ky, kz};
         for (int i = 0; i < 3; ++i) {
           // v - floor(v) is exact, so these offsets are the ones fn computes.
