@@ -259,5 +259,11 @@ TEST(IntervalLibraryCalls, NoiseOverABoxBeyondTwoToThe52IsItsDocumentedRange) {
   EXPECT_GE(r[0].hi, 1.0);
 }
 
+// Found by fuzz_interval (fuzz/regressions/fuzz_interval/tan_of_an_overflowed_sum): tan of an
+// argument that may be infinite may be NaN, which reaches the output as an overflow.
+TEST(IntervalBounds, TanOfAnArgumentThatMayOverflowMayBeNaN) {
+  check_contains(two_arg_model("tan(x[1] * 1e300 * 1e300)"), 50);
+}
+
 }  // namespace
 }  // namespace hfvox::test

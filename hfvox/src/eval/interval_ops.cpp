@@ -161,7 +161,9 @@ Interval bound_tan(PointKernel& k, const Interval& a, std::uint32_t& may) {
   // Where the computed |cos| may be below EPS the kernel fails and gives 0; elsewhere
   // |tan| <= 1/|cos| < 1/EPS. An interval clear of every pole is one increasing branch.
   const double margin = 4 * kEps + 1e-12 * a.magnitude();
-  if (!a.finite() || a.width() >= pi || a.magnitude() > 1e9 || holds_phase(a, half_pi, pi, margin)) {
+  // tan(+-inf) is NaN (found by fuzz_interval: an overflowed sum fed to tan)
+  if (!a.finite()) return Interval::whole();
+  if (a.width() >= pi || a.magnitude() > 1e9 || holds_phase(a, half_pi, pi, margin)) {
     may |= error_bit(ErrorKind::DivisionByZero);
     return {-1.001 / kEps, 1.001 / kEps};
   }
