@@ -265,5 +265,17 @@ TEST(IntervalBounds, TanOfAnArgumentThatMayOverflowMayBeNaN) {
   check_contains(two_arg_model("tan(x[1] * 1e300 * 1e300)"), 50);
 }
 
+// Found by fuzz_interval (fuzz/regressions/fuzz_interval/step_limit_spent_by_some_points): each
+// point counts its own loop steps, so a runaway loop that only some points of the box enter must
+// not end, for the whole box, a later loop that the others still run.
+TEST(IntervalControlFlow, AStepLimitReachedByOnlySomePointsLeavesTheRestUnknown) {
+  CompileOptions opt;
+  opt.max_steps = 100;
+  opt.optimize = false;  // the optimizer drops the runaway loop, whose result is unused
+  check_contains("my_model(x[2], a[1]) {\nt = 0;\ny = 0;\nif x[1] > 0 then\nwhile t < 16 loop t = t + 0; endloop;\nendif;\n"
+                 "t = 0;\nwhile t < 1 loop y = x[2]; t = t + 1; endloop;\nmy_model = y;\n}\n",
+                 100, 0, opt);
+}
+
 }  // namespace
 }  // namespace hfvox::test

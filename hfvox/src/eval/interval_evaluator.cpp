@@ -59,6 +59,7 @@ std::uint32_t IntervalTapeEvaluator::evaluate(const Interval* box, Interval* out
   for (size_t d = 0; d < t.inputs.size(); ++d) regs_[t.inputs[d]] = box[d];
   std::uint32_t may = 0;
   std::int64_t steps = 0;
+  bool every_point_counted = true;
   const size_t size = t.code.size();
   for (size_t pc = 0; pc < size;) {
     const Instr& in = t.code[pc];
@@ -73,8 +74,15 @@ std::uint32_t IntervalTapeEvaluator::evaluate(const Interval* box, Interval* out
           const Truth cond = condition_truth(regs_[in.b]);
           running = cond == Truth::No ? Truth::No : (running == Truth::Yes && cond == Truth::Yes) ? Truth::Yes : Truth::Maybe;
         }
+        // Each point counts its own steps (batch evaluator): the box's count bounds them only
+        // while every point of the box ran every counted step.
+        if (running == Truth::Maybe) every_point_counted = false;
         if (running != Truth::No && ++steps > model_->max_steps) {
           may |= error_bit(ErrorKind::StepLimit);
+          // Some points may still have steps left, and run on where the box stops: nothing
+          // after this is known (found by fuzz_interval: a loop that only some points enter
+          // spent the box's steps before a loop that every point runs).
+          if (!every_point_counted) return give_up(out);
           running = Truth::No;
         }
         active = truth_interval(running);
@@ -111,6 +119,12 @@ std::uint32_t IntervalTapeEvaluator::evaluate(const Interval* box, Interval* out
     out[o] = saturate(v, may, ErrorKind::Overflow);
   }
   return may;
+}
+
+// Any value and any error, for every output.
+std::uint32_t IntervalTapeEvaluator::give_up(Interval* out) const {
+  std::fill_n(out, model_->tape.outputs.size(), kAnyFinite);
+  return kAnyLibraryError | error_bit(ErrorKind::StepLimit) | error_bit(ErrorKind::Overflow);
 }
 
 // A library call over the box: its inclusion function on the argument intervals; points whose

@@ -32,6 +32,7 @@ class IntervalTapeEvaluator final : public IntervalEvaluator {
 
  private:
   std::uint32_t call_library(const tape::Instr& in);
+  std::uint32_t give_up(Interval* out) const;
 
   std::shared_ptr<const tape::CompiledModel> model_;
   std::vector<Interval> regs_;
