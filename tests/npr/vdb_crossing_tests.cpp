@@ -19,16 +19,6 @@ using npr_test::WorldBox;
 
 const Interpolation kModes[] = {Interpolation::Nearest, Interpolation::Trilinear, Interpolation::Tricubic};
 
-// Random samples with a zero outer layer (the DF3 and the grid then have one interpolant).
-std::shared_ptr<Volume> paddedRandomVolume(int nx, int ny, int nz, std::mt19937& rng) {
-  auto v = std::make_shared<Volume>(nx, ny, nz, npr_test::extendedFloat(false));
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (int k = 1; k < nz - 1; ++k)
-    for (int j = 1; j < ny - 1; ++j)
-      for (int i = 1; i < nx - 1; ++i) v->setDensity(i, j, k, u(rng));
-  return v;
-}
-
 Ray rayThrough(const WorldBox& box, std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-0.1, 1.1);
   auto at = [&](const Vec3& f) {
@@ -44,7 +34,7 @@ TEST(VdbCrossings, ExactCrossingsEqualTheDf3FindersOnTheSameSamples) {
   int compared = 0;
   for (Interpolation mode : kModes) {
     for (int vol = 0; vol < 3; ++vol) {
-      auto v = paddedRandomVolume(6 + int(rng() % 10), 6 + int(rng() % 10), 6 + int(rng() % 10), rng);
+      auto v = npr_test::paddedRandomVolume(6 + int(rng() % 10), 6 + int(rng() % 10), 6 + int(rng() % 10), rng);
       const WorldBox box{{-1.5, 2, 0}, {2.5, 5, 1.5}};
       auto vdb = npr_test::readBack("same_" + std::to_string(vol) + ".vdb", npr_test::gridOf(*v, box));
       VolumeCrossingFinder df3(v, mode);
@@ -177,7 +167,7 @@ TEST(VdbCrossings, ALevelBeyondTheNodesIsReachedWhereTheRayLeavesThem) {
 
 TEST(VdbCrossings, TwoThreadsSearchingAtOnceGetTheResultsOfOne) {
   std::mt19937 rng(9);
-  auto v = paddedRandomVolume(20, 20, 20, rng);
+  auto v = npr_test::paddedRandomVolume(20, 20, 20, rng);
   const WorldBox box{{0, 0, 0}, {1, 1, 1}};
   auto vdb = npr_test::readBack("threads.vdb", npr_test::gridOf(*v, box));
   VdbCrossingFinder finder(vdb, Interpolation::Tricubic);

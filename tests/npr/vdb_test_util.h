@@ -9,10 +9,12 @@
 
 #include <filesystem>
 #include <memory>
+#include <random>
 #include <string>
 
 #include "npr/vdb_volume.h"
 #include "npr/volume.h"
+#include "volume_test_util.h"
 
 namespace npr_test {
 
@@ -75,6 +77,17 @@ inline openvdb::FloatGrid::Ptr gridOf(const npr::Volume& v, const WorldBox& box)
 inline npr::Vec3 unitOf(const WorldBox& box, const npr::Vec3& p) {
   return {(p.x - box.lo.x) / (box.hi.x - box.lo.x), (p.y - box.lo.y) / (box.hi.y - box.lo.y),
           (p.z - box.lo.z) / (box.hi.z - box.lo.z)};
+}
+
+// Random samples in 0..1 with a zero outer layer: the DF3's clamping at its faces and the grid's
+// background beyond its voxels then give the same interpolant everywhere.
+inline std::shared_ptr<npr::Volume> paddedRandomVolume(int nx, int ny, int nz, std::mt19937& rng) {
+  auto v = std::make_shared<npr::Volume>(nx, ny, nz, extendedFloat(false));
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int k = 1; k < nz - 1; ++k)
+    for (int j = 1; j < ny - 1; ++j)
+      for (int i = 1; i < nx - 1; ++i) v->setDensity(i, j, k, u(rng));
+  return v;
 }
 
 }  // namespace npr_test

@@ -18,17 +18,6 @@ using npr_test::WorldBox;
 
 const Interpolation kModes[] = {Interpolation::Nearest, Interpolation::Trilinear, Interpolation::Tricubic};
 
-// Random samples in 0..1 with a zero outer layer: the DF3's clamping at its faces and the grid's
-// background beyond its voxels then give the same interpolant everywhere.
-std::shared_ptr<Volume> paddedRandomVolume(int nx, int ny, int nz, std::mt19937& rng) {
-  auto v = std::make_shared<Volume>(nx, ny, nz, npr_test::extendedFloat(false));
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (int k = 1; k < nz - 1; ++k)
-    for (int j = 1; j < ny - 1; ++j)
-      for (int i = 1; i < nx - 1; ++i) v->setDensity(i, j, k, u(rng));
-  return v;
-}
-
 std::string messageOf(const std::function<void()>& f) {
   try {
     f();
@@ -41,7 +30,7 @@ std::string messageOf(const std::function<void()>& f) {
 TEST(VdbLookup, AGridOfTheSameSamplesLooksUpLikeTheFloatDf3InsideItsBoxInEveryMode) {
   // (Beyond the box the DF3 is 0, the grid's tricubic tail is not: see the next tests.)
   std::mt19937 rng(14);
-  auto v = paddedRandomVolume(9, 7, 8, rng);
+  auto v = npr_test::paddedRandomVolume(9, 7, 8, rng);
   const WorldBox box{{-2, 0, -1}, {3, 1.4, 1}};
   auto vdb = npr_test::readBack("same_samples.vdb", npr_test::gridOf(*v, box));
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -59,7 +48,7 @@ TEST(VdbLookup, AGridOfTheSameSamplesLooksUpLikeTheFloatDf3InsideItsBoxInEveryMo
 
 TEST(VdbLookup, AtAVoxelCentreEveryModeGivesThatVoxelsValue) {
   std::mt19937 rng(3);
-  auto v = paddedRandomVolume(6, 6, 6, rng);
+  auto v = npr_test::paddedRandomVolume(6, 6, 6, rng);
   const WorldBox box{{0, 0, 0}, {6, 6, 6}};
   auto vdb = npr_test::readBack("centres.vdb", npr_test::gridOf(*v, box));
   for (Interpolation mode : kModes)
@@ -152,7 +141,7 @@ TEST(VdbReading, AGridThatIsNotFloatIsRefused) {
 
 TEST(VdbReading, ADamagedFileIsRefusedNamingTheFileAndTheGrid) {
   std::mt19937 rng(5);
-  auto v = paddedRandomVolume(40, 40, 40, rng);
+  auto v = npr_test::paddedRandomVolume(40, 40, 40, rng);
   const std::string good = npr_test::writeGrids("good.vdb", {npr_test::gridOf(*v, WorldBox{{0, 0, 0}, {1, 1, 1}})});
   const auto size = std::filesystem::file_size(good);
   std::ifstream in(good, std::ios::binary);
