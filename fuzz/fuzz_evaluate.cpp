@@ -33,19 +33,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   hfvox::fuzz::ByteSource bytes(data, size);
   const hfvox::fuzz::RandomProgram program = hfvox::fuzz::make_random_program(bytes);
 
-  hfvox::CompileOptions options;
-  options.params = {bytes.number(), bytes.number()};
-  options.outputs.s = {1, 2};
-  // Keeps runaway loops short (they must end with StepLimit): a loop body may hold a library
-  // call worth 1000 noise octaves (hfA_Turbulence at freq 1e300).
-  options.max_steps = 100;
-  options.optimize = bytes.below(2) == 0;
-  std::unique_ptr<hfvox::Model> model;
-  try {
-    model = std::make_unique<hfvox::Model>(hfvox::Model::compile(program.source, "random.hf", options));
-  } catch (const hfvox::CompileError&) {
-    return 0;  // e.g. an array size a library function refuses
-  }
+  const std::unique_ptr<hfvox::Model> model = hfvox::fuzz::compile_random_model(bytes, program);
+  if (!model) return 0;
   const std::unique_ptr<hfvox::Evaluator> ev = model->make_evaluator();
 
   const int n = 1 + bytes.below(16);

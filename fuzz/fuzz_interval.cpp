@@ -35,17 +35,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   hfvox::fuzz::ByteSource bytes(data, size);
   const hfvox::fuzz::RandomProgram program = hfvox::fuzz::make_random_program(bytes);
 
-  hfvox::CompileOptions options;
-  options.params = {bytes.number(), bytes.number()};
-  options.outputs.s = {1, 2};
-  options.max_steps = 100;  // as fuzz_evaluate: runaway loops end quickly
-  options.optimize = bytes.below(2) == 0;
-  std::unique_ptr<hfvox::Model> model;
-  try {
-    model = std::make_unique<hfvox::Model>(hfvox::Model::compile(program.source, "random.hf", options));
-  } catch (const hfvox::CompileError&) {
-    return 0;
-  }
+  const std::unique_ptr<hfvox::Model> model = hfvox::fuzz::compile_random_model(bytes, program);
+  if (!model) return 0;
   const int dims = model->info().x_dim, outs = model->output_count();
   std::vector<hfvox::Interval> box(dims), bound(outs);
   for (int d = 0; d < dims; ++d) {

@@ -169,4 +169,17 @@ RandomProgram make_random_program(ByteSource& bytes) {
   return p;
 }
 
+std::unique_ptr<Model> compile_random_model(ByteSource& bytes, const RandomProgram& program) {
+  CompileOptions options;
+  options.params = {bytes.number(), bytes.number()};
+  options.outputs.s = {1, 2};
+  options.max_steps = 100;
+  options.optimize = bytes.below(2) == 0;
+  try {
+    return std::make_unique<Model>(Model::compile(program.source, "random.hf", options));
+  } catch (const CompileError&) {
+    return nullptr;
+  }
+}
+
 }  // namespace hfvox::fuzz

@@ -10,8 +10,11 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "hfvox/hfvox.h"
 
 namespace hfvox::fuzz {
 
@@ -37,5 +40,11 @@ struct RandomProgram {
 };
 
 RandomProgram make_random_program(ByteSource& bytes);
+
+// `program` compiled with two parameters and the optimizer switch drawn from `bytes`, outputs f,
+// s[1], s[2], and --max-steps 100, so that runaway loops end quickly (a loop body may hold a
+// library call worth 1000 noise octaves: hfA_Turbulence at freq 1e300). nullptr when it does not
+// compile (e.g. an array size a library function refuses).
+std::unique_ptr<Model> compile_random_model(ByteSource& bytes, const RandomProgram& program);
 
 }  // namespace hfvox::fuzz
