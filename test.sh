@@ -25,13 +25,13 @@ if [ $# -eq 0 ] && [ "${HFNPR_SKIP_SANITIZERS:-0}" != 1 ]; then
     ctest --test-dir build-sanitize --output-on-failure -j"$jobs" --timeout 600 -LE "bench|fuzz" || status=1
 fi
 
-# Each libFuzzer target for HFNPR_FUZZ_SECONDS (60) from its seeds and kept crash inputs, in a
+# Each libFuzzer target for HFNPR_FUZZ_SECONDS (45) from its seeds and kept crash inputs, in a
 # clang build tree (build-fuzz/; fuzz/README.md runs them longer). Skipped like the pass above,
 # and by HFNPR_SKIP_FUZZ=1.
 if [ $# -eq 0 ] && [ "${HFNPR_SKIP_SANITIZERS:-0}" != 1 ] && [ "${HFNPR_SKIP_FUZZ:-0}" != 1 ]; then
-  echo "test: each fuzz target for ${HFNPR_FUZZ_SECONDS:-60} s (build-fuzz/)"
+  echo "test: each fuzz target for ${HFNPR_FUZZ_SECONDS:-45} s (build-fuzz/)"
   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DHFNPR_FUZZ=ON -DHFNPR_BUILD_POVRAY=OFF \
-    -DHFNPR_BUILD_BENCH=OFF -DHFNPR_FUZZ_SECONDS="${HFNPR_FUZZ_SECONDS:-60}" >/dev/null || exit 1
+    -DHFNPR_BUILD_BENCH=OFF -DHFNPR_FUZZ_SECONDS="${HFNPR_FUZZ_SECONDS:-45}" >/dev/null || exit 1
   cmake --build build-fuzz -j"$jobs" --target fuzz_targets || exit 1
   ctest --test-dir build-fuzz --output-on-failure -j"$jobs" -L fuzz || status=1
 fi

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstdlib>
@@ -86,8 +87,7 @@ AtomicFile::~AtomicFile() {
   if (!committed_ && !namedTemp_.empty()) ::unlink(namedTemp_.c_str());
 }
 
-void AtomicFile::write(const void* data, std::size_t size) {
-  const char* p = static_cast<const char*>(data);
+void AtomicFile::writeAll(const char* p, std::size_t size) {
   std::size_t done = 0;
   while (done < size) {
     const ssize_t w = ::write(fd_, p + done, size - done);
@@ -95,6 +95,46 @@ void AtomicFile::write(const void* data, std::size_t size) {
     if (w <= 0) fail(path_, "write failed", w < 0 ? errno : ENOSPC);
     done += std::size_t(w);
   }
+  if (size) holeAtEnd_ = false;
+}
+
+namespace {
+
+constexpr std::size_t kHoleBlock = 4096;  // a file-system block: the unit a hole can take
+
+bool allZero(const char* p, std::size_t n) {
+  // n is a multiple of 64: compare whole words, so that a block of zeros costs little.
+  std::uint64_t any = 0;
+  for (std::size_t i = 0; i < n; i += sizeof any) {
+    std::uint64_t w;
+    std::memcpy(&w, p + i, sizeof w);
+    any |= w;
+  }
+  return any == 0;
+}
+
+}  // namespace
+
+// Whole file blocks of zeros are skipped (a hole: nothing copied into the page cache, nothing
+// sent to disk; reading it gives zeros). A mostly empty volume is mostly zeros, and copying them
+// was the serial tail of writing it.
+void AtomicFile::write(const void* data, std::size_t size) {
+  const char* p = static_cast<const char*>(data);
+  std::size_t pending = 0, i = 0;  // p[pending, i) is still to be written
+  while (i < size) {
+    const std::size_t to_boundary = kHoleBlock - std::size_t((written_ + i) % kHoleBlock);
+    if (size - i < to_boundary || to_boundary != kHoleBlock || !allZero(p + i, kHoleBlock)) {
+      i += std::min(to_boundary, size - i);
+      continue;
+    }
+    std::size_t j = i + kHoleBlock;
+    while (size - j >= kHoleBlock && allZero(p + j, kHoleBlock)) j += kHoleBlock;
+    writeAll(p + pending, i - pending);
+    if (::lseek(fd_, off_t(j - i), SEEK_CUR) < 0) fail(path_, "write failed", errno);
+    holeAtEnd_ = true;
+    pending = i = j;
+  }
+  writeAll(p + pending, size - pending);
   startWriteback(size);
 }
 
@@ -111,6 +151,8 @@ void AtomicFile::startWriteback(std::size_t size) {
 }
 
 void AtomicFile::commit() {
+  // A hole at the very end is no data yet: the file's size must still reach it.
+  if (holeAtEnd_ && ::ftruncate(fd_, off_t(written_)) != 0) fail(path_, "write failed", errno);
   if (::fsync(fd_) != 0) fail(path_, "write failed", errno);
   if (unnamed_) {
     // Give the finished file a hidden name beside the target, then rename it over the target

@@ -1,7 +1,5 @@
 #include "npr/volume.h"
 
-#include <sys/mman.h>
-
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -12,18 +10,10 @@ namespace npr {
 
 namespace {
 
-// Fills `samples` with n zeros. A large volume asks the kernel for huge pages first (before any
-// page is touched): on a 200³ float volume the 4 KiB page faults of the first touch otherwise
-// cost more than sampling the steam adaptively.
+// n zero samples: fresh kernel pages, zeroed as they are first written (npr/zeroed_allocator.h).
 template <typename T>
-void zeroSamples(std::vector<T>& samples, std::size_t n) {
-  constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
-  samples.reserve(n);
-  const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(samples.data());
-  const std::uintptr_t end = begin + n * sizeof(T);
-  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1), last = end & ~(kHuge - 1);
-  if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);  // a hint
-  samples.assign(n, T(0));
+void zeroSamples(SampleArray<T>& samples, std::size_t n) {
+  samples.resize(n);
 }
 
 }  // namespace

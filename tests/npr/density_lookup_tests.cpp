@@ -89,7 +89,7 @@ double referenceStock(const StockData<T>& D, int interpolation, double Ex, doubl
 }
 
 template <class T>
-void expectStockParity(SampleType type, const std::vector<T>& (Volume::*samples)() const, double maxv) {
+void expectStockParity(SampleType type, const SampleArray<T>& (Volume::*samples)() const, double maxv) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-0.05, 1.05);
   for (auto size : {std::array<int, 3>{5, 7, 3}, std::array<int, 3>{8, 8, 8}, std::array<int, 3>{1, 2, 200},

@@ -1,5 +1,6 @@
 // DF3 files written by npr read back to the same samples and format, in every format.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cfloat>
@@ -165,6 +166,27 @@ TEST(Df3RoundTrip, WrittenFilesReadBackThroughThePathReader) {
   EXPECT_EQ(tryReadDf3File(path, out), "");
   EXPECT_EQ(out.nx(), 6);
   EXPECT_EQ(dir.entries(), 1u);  // no temporary file left behind
+}
+
+// The writer leaves whole file blocks of zeros as holes: what reads back must not change, at any
+// alignment of the zero runs, with the file ending in zeros or in data.
+TEST(Df3RoundTrip, AMostlyEmptyVolumeReadsBackWholeAndTakesLittleDisk) {
+  TempDir dir;
+  for (bool ends_in_data : {false, true}) {
+    Volume v(128, 128, 64, npr_test::extendedFloat(false));
+    v.setDensity(v.index(3, 0, 0), 0.25);     // data inside the first file block
+    v.setDensity(v.index(127, 77, 31), 0.5);  // one sample alone in the middle
+    for (int i = 0; i < 1500; ++i) v.setDensity(v.index(i % 128, 90 + i / 128, 40), 1.0);  // a run
+    if (ends_in_data) v.setDensity(v.sampleCount() - 1, 0.75);
+    const std::string path = dir.file("sparse.df3");
+    writeDf3File(path, v);
+    expectSameVolume(v, readDf3File(path));
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    EXPECT_EQ(std::size_t(in.tellg()), encodeDf3(v, path).size());  // full length, holes and all
+    struct stat st {};
+    ASSERT_EQ(::stat(path.c_str(), &st), 0);
+    EXPECT_LT(std::size_t(st.st_blocks) * 512, v.sampleCount() * 4 / 8) << "the zeros took disk space";
+  }
 }
 
 TEST(Df3RoundTrip, AFailedWriteLeavesThePreviousFileIntactAndNoPartialFile) {

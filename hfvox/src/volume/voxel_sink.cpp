@@ -7,7 +7,14 @@ void DenseVolumeSink::fill(int, const SampleBlock& b, double d) {
   npr::Volume one(1, 1, 1, volume_.format());
   one.setDensity(0, d);
   const std::uint32_t raw = one.raw(0);
-  if (raw == 0 && starts_zero_) return;  // culled empty space: the samples are +0 already
+  if (raw == 0 && starts_zero_) {
+    // Culled empty space: the samples are +0 already, but their memory may not exist yet (the
+    // kernel zeroes a page when it is first touched). Touch each row here, so that this worker
+    // pays for zeroing its share instead of the file writer paying for all of it, serially.
+    for (int k = b.lo[2]; k < b.hi[2]; ++k)
+      for (int j = b.lo[1]; j < b.hi[1]; ++j) volume_.setRaw(volume_.index(b.lo[0], j, k), 0);
+    return;
+  }
   for (int k = b.lo[2]; k < b.hi[2]; ++k)
     for (int j = b.lo[1]; j < b.hi[1]; ++j) {
       const std::size_t row = volume_.index(b.lo[0], j, k);

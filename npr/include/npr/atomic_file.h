@@ -28,7 +28,8 @@ class AtomicFile {
   // A name that opens the temporary file, for writers that take a file name (OpenImageIO,
   // OpenVDB): /proc/self/fd/N for an unnamed file, else the temporary's own name.
   const std::string& writePath() const { return writePath_; }
-  // Writes all of `data` at the current offset of fd(). Throws std::runtime_error naming path.
+  // Writes all of `data` at the current offset of fd(), leaving whole 4 KiB file blocks of zeros
+  // as holes (they read back as zeros). Throws std::runtime_error naming path.
   void write(const void* data, std::size_t size);
   // Flushes the file to disk and puts it in place as `path`. Throws std::runtime_error naming
   // `path` (the temporary is then discarded and a previous `path` left as it was).
@@ -38,12 +39,14 @@ class AtomicFile {
   static std::string temporaryPrefix(const std::string& path);
 
  private:
+  void writeAll(const char* p, std::size_t size);
   void startWriteback(std::size_t size);
 
   std::string path_, dir_, namedTemp_, writePath_;
   int fd_ = -1;
   std::uint64_t written_ = 0, writebackFrom_ = 0;  // bytes written; the first not yet sent to disk
   bool unnamed_ = false;
+  bool holeAtEnd_ = false;  // the last bytes given to write() were skipped as a hole
   bool committed_ = false;
 };
 

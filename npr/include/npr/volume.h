@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "npr/zeroed_allocator.h"
+
 namespace npr {
 
 // Which file family a volume comes from; it decides the lookup convention (density_lookup.h).
@@ -45,6 +47,10 @@ const char* sampleTypeName(SampleType type);
 
 // The largest size along one axis either file kind can describe (a 16-bit field / the spec).
 constexpr int kMaxDf3AxisSize = 65535;
+
+// Sample arrays: zero when allocated without a memset (npr/zeroed_allocator.h).
+template <typename T>
+using SampleArray = std::vector<T, ZeroedAllocator<T>>;
 
 class Volume {
  public:
@@ -96,22 +102,22 @@ class Volume {
   float floatSample(std::size_t n) const { return f32_[n]; }
 
   // Direct storage (only the one matching type() is non-empty).
-  const std::vector<std::uint8_t>& samples8() const { return u8_; }
-  const std::vector<std::uint16_t>& samples16() const { return u16_; }
-  const std::vector<std::uint32_t>& samples32() const { return u32_; }
-  const std::vector<float>& samplesFloat() const { return f32_; }
-  std::vector<std::uint8_t>& samples8() { return u8_; }
-  std::vector<std::uint16_t>& samples16() { return u16_; }
-  std::vector<std::uint32_t>& samples32() { return u32_; }
-  std::vector<float>& samplesFloat() { return f32_; }
+  const SampleArray<std::uint8_t>& samples8() const { return u8_; }
+  const SampleArray<std::uint16_t>& samples16() const { return u16_; }
+  const SampleArray<std::uint32_t>& samples32() const { return u32_; }
+  const SampleArray<float>& samplesFloat() const { return f32_; }
+  SampleArray<std::uint8_t>& samples8() { return u8_; }
+  SampleArray<std::uint16_t>& samples16() { return u16_; }
+  SampleArray<std::uint32_t>& samples32() { return u32_; }
+  SampleArray<float>& samplesFloat() { return f32_; }
 
  private:
   int nx_ = 0, ny_ = 0, nz_ = 0;
   Df3Format format_;
-  std::vector<std::uint8_t> u8_;
-  std::vector<std::uint16_t> u16_;
-  std::vector<std::uint32_t> u32_;
-  std::vector<float> f32_;
+  SampleArray<std::uint8_t> u8_;
+  SampleArray<std::uint16_t> u16_;
+  SampleArray<std::uint32_t> u32_;
+  SampleArray<float> f32_;
 };
 
 }  // namespace npr
