@@ -103,6 +103,7 @@ struct VdbCrossingFinder::Impl {
           mask[r] = 0;
         }
       }
+      double lo = smin, hi = smax;  // locals: through the references, every sample was a store
       for (int k = 0; k < m; ++k)
         for (int j = 0; j < m; ++j) {
           const int rzy = (region[2][k] << 2) | (region[1][j] << 1);
@@ -111,10 +112,12 @@ struct VdbCrossingFinder::Impl {
             const int r = rzy | region[0][i];
             const double v = double(data[r][(zy | offset[0][i]) & mask[r]]);
             S[k][j][i] = v;
-            smin = v < smin ? v : smin;
-            smax = v > smax ? v : smax;
+            lo = v < lo ? v : lo;
+            hi = v > hi ? v : hi;
           }
         }
+      smin = lo;
+      smax = hi;
     }
   };
 
