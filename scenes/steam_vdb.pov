@@ -4,7 +4,10 @@
 //
 //   hfvox voxelize models/steam.hf -o steam.vdb --res 200 --bbox -8,-8,-8,8,8,8 --format vdb --range 0,0.25
 //   povray +L<folder of steam.inc> scenes/steam_vdb.pov +W320 +H240
+// Declare=Steam_Edges_Smooth=1 and Declare=Steam_Gradual=W as in steam_threshold.pov.
 #version 3.7;
+#ifndef (Steam_Edges_Smooth) #declare Steam_Edges_Smooth = 0; #end
+#ifndef (Steam_Gradual) #declare Steam_Gradual = 0; #end
 #include "steam.inc"        // steam_File, steam_Grid, steam_Min, steam_Max (written by hfvox)
 #ifndef (steam_Grid)
   #error "steam.inc describes a DF3 file: write the volume with hfvox voxelize --format vdb (or render steam_threshold.pov)"
@@ -25,6 +28,8 @@ box { steam_Min, steam_Max
         [0.45 rgb 0.85]
         [0.60 rgb 1.00]
         crossing exact
+        #if (Steam_Edges_Smooth) edges smooth #end
+        #if (Steam_Gradual > 0) gradual Steam_Gradual #end
       }
       density { density_file vdb steam_File grid steam_Grid interpolate 2 }
     }

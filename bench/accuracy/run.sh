@@ -30,6 +30,7 @@
 #
 # Writes OUT/accuracy.csv, OUT/accuracy.png (gnuplot: share of differing pixels against
 # voxelize + render time, one curve per method, Pareto front marked) and prints the tables.
+# Without --quick, also the border error of edges smooth / hard / +A (OUT/accuracy_edges.csv).
 #
 #   bench/accuracy/run.sh [--quick] [--build DIR] [--povray PATH] [--out DIR]
 #
@@ -302,3 +303,15 @@ mv "$tmpcsv" "$csv"
 mv "$work/$name.png" "$out/$name.png"
 echo "wrote $csv and $out/$name.png"
 thin_shell
+
+# Smooth level borders (issue 15), a table of their own: border error and trace time at one ray
+# per pixel, edges smooth against edges hard and against hard borders supersampled by +A at
+# 2x2, 3x3 and 4x4, on the cone (bench/render/smooth_edges_cost.sh). Not in --quick.
+if ((!quick)); then
+  edges_dir=$work/edges
+  bash "$repo/bench/render/smooth_edges_cost.sh" "$povray" "$build/volumes" "$build/tests/bin/make_volume" \
+    "$build/tests/bin/cone_border_error" 3 "$edges_dir" || true  # it exits 1 when a bar is missed
+  [[ -s $edges_dir/smooth_edges.csv ]] || { echo "run.sh: the smooth-edges sweep wrote no table" >&2; exit 1; }
+  mv "$edges_dir/smooth_edges.csv" "$out/${name}_edges.csv"
+  echo "wrote $out/${name}_edges.csv"
+fi

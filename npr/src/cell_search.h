@@ -111,6 +111,16 @@ void searchCells(Cells& cells, const Ray& ray, double ta, double tb, double segL
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const double reachTol = std::max(0.0, opt.reachTolerance);
   const bool wantMax = opt.exactMaxDensity;
+  // Windows [Tk - w, Tk + w] in which the maximum is wanted exactly (maxWindow), and how exactly:
+  // blocks that cannot raise it by more than `slack` are skipped, a cell's maximum is found to
+  // `maxTol` (threshold_crossings.h, as the DF3 finder does).
+  const double window = wantMax ? 0.0 : std::max(0.0, opt.maxWindow);
+  const double slack = std::max(0.0, opt.maxTolerance), maxTol = std::max(slack, 1e-12);
+  auto meetsWindow = [&](double lo, double hi) {  // does (lo, hi] meet a window?
+    for (int k = 0; k < count && window > 0; ++k)
+      if (hi >= T[k] - window && lo < T[k] + window) return true;
+    return false;
+  };
   const CellPolynomial& cp = cells.polynomial();
   const Interpolation mode = cp.mode();
   const std::vector<BoundLevel>& levels = cells.levels();
@@ -152,27 +162,39 @@ void searchCells(Cells& cells, const Ray& ray, double ta, double tb, double segL
     tNext[a] = boundary(a, c[a]);
     fixedStart[a] = false;
   }
-  double runningMax = 0;
+  double runningMax = 0, runningMaxAt = std::numeric_limits<double>::quiet_NaN();
+  auto noteValue = [&](double value, double t) {
+    if (value > runningMax) {
+      runningMax = value;
+      runningMaxAt = t;
+    }
+  };
   // Nearest is piecewise constant: the pieces are the open cell intervals along the ray, and
   // the segment's end points can belong to a cell the ray only touches there (e.g. tb exactly
   // on a face). Looking them up as well keeps "max over [ta, tb]" closed.
   auto reachAtPoint = [&](double t) {
     if (mode != Interpolation::Nearest || r.level >= count) return;
     const double dp = cells.density(ray.at(t));
-    runningMax = std::max(runningMax, dp);
+    noteValue(dp, t);
     reachLevelsAt(dp, t, T, count, reachTol, r);
   };
   auto finish = [&]() {
     reachAtPoint(tb);
-    r.maxDensity = std::max(r.maxDensity, runningMax);
+    if (runningMax > r.maxDensity) {
+      r.maxDensity = runningMax;
+      r.maxDepth = runningMaxAt;
+    }
   };
   reachAtPoint(ta);
   auto skippable = [&](double bound) {
-    if (r.level < count) {
-      if (bound >= T[r.level] - reachTol) return false;
-      return !wantMax || bound <= runningMax;
-    }
-    return bound <= runningMax;  // only searching for the maximum now
+    if (r.level < count && bound >= T[r.level] - reachTol) return false;
+    if (window > 0) return !(bound > runningMax + slack && meetsWindow(runningMax, bound));
+    if (r.level < count) return !wantMax || bound <= runningMax + slack;
+    return bound <= runningMax + slack;  // only searching for the maximum now
+  };
+  // Nothing left to find: every level reached and the maximum above the last window.
+  auto done = [&]() {
+    return r.level == count && !wantMax && (window == 0 || runningMax >= T[count - 1] + window);
   };
 
   const int topLevel = int(levels.size());
@@ -234,9 +256,13 @@ void searchCells(Cells& cells, const Ray& ray, double ta, double tb, double segL
                              : (step[a] == 0 ? f0[a] : std::clamp(un - double(c[a]), 0.0, 1.0));
         }
         const Bernstein poly = cp.alongRay(S, f0, f1);
-        runningMax = std::max(runningMax, std::max(poly.first(), poly.last()));
-        if (wantMax && poly.maxCoefficient() > runningMax)
-          runningMax = std::max(runningMax, maxValue(poly, 1e-12));
+        noteValue(poly.first(), tc);
+        noteValue(poly.last(), tn);
+        if (poly.maxCoefficient() > runningMax + slack && (wantMax || meetsWindow(runningMax, poly.maxCoefficient()))) {
+          double sMax = 0;
+          const double vMax = maxValue(poly, maxTol, &sMax);
+          noteValue(vMax, tc + sMax * (tn - tc));
+        }
 
         // ---- first reach of each pending level inside this cell ----
         const double len = tn - tc;
@@ -252,7 +278,7 @@ void searchCells(Cells& cells, const Ray& ray, double ta, double tb, double segL
           if (s < 0) break;
           const double sAbs = sStart + (1.0 - sStart) * s;
           r.firstCrossing[std::size_t(r.level++)] = tc + sAbs * len;
-          runningMax = std::max(runningMax, cur.eval(s));
+          noteValue(cur.eval(s), tc + sAbs * len);
           if (s > 0) {
             Bernstein left, right;
             cur.split(s, left, right);
@@ -260,7 +286,7 @@ void searchCells(Cells& cells, const Ray& ray, double ta, double tb, double segL
             sStart = sAbs;
           }
         }
-        if (r.level == count && !wantMax) break;
+        if (done()) break;
       }
     }
     if (tn >= tb) break;

@@ -126,6 +126,10 @@ const std::string& VdbVolume::fileName() const { return impl_->fileName; }
 const std::string& VdbVolume::gridName() const { return impl_->gridName; }
 double VdbVolume::background() const { return impl_->background; }
 double VdbVolume::maxValue() const { return impl_->maxValue; }
+double VdbVolume::voxelSize() const {
+  const openvdb::Vec3d v = impl_->grid->voxelSize();
+  return std::min(v[0], std::min(v[1], v[2]));
+}
 std::size_t VdbVolume::leafCount() const { return impl_->tree().leafCount(); }
 std::size_t VdbVolume::memoryBytes() const { return impl_->tree().memUsage(); }
 

@@ -240,6 +240,20 @@ hfnpr_vdb_test(a_pyopenvdb_grid_looks_up_like_the_same_float_df3_as_a_pigment
   cone-like-df3 $<TARGET_FILE:make_volume> ${CONE_SCENES}/cone_pigment.pov Declare=Cone_Interpolate=2)
 hfnpr_vdb_test(an_hfvox_grid_draws_the_steam_cartoon_of_the_same_float_df3
   steam-like-df3 $<TARGET_FILE:hfvox> ${CMAKE_SOURCE_DIR}/scenes/steam_threshold.pov ${CMAKE_SOURCE_DIR}/scenes/steam_vdb.pov)
+# edges smooth and gradual need the maximum's depth and the maximum exactly near each threshold
+# (CrossingOptions::maxWindow): the grid's search gives them as the DF3's does
+hfnpr_vdb_test(a_pyopenvdb_grid_draws_the_smooth_borders_of_the_same_float_df3
+  cone-like-df3 $<TARGET_FILE:make_volume> ${CONE_SCENES}/cone_threshold.pov Declare=Cone_Interpolate=2 Declare=Cone_Edges=1)
+hfnpr_vdb_test(a_pyopenvdb_grid_draws_the_gradual_levels_of_the_same_float_df3
+  cone-like-df3 $<TARGET_FILE:make_volume> ${CONE_SCENES}/cone_threshold.pov Declare=Cone_Interpolate=1 Declare=Cone_Gradual=0.1)
+# ... up to the steepest border pixels, whose maximum is refined 1.5 voxels around its depth: a
+# voxel of the DF3's unit cube (its finest axis) is not the grid's world voxel where the box is
+# not a cube (the steam's 16 x 24 x 16), so a few such pixels differ by a shade
+hfnpr_vdb_test(an_hfvox_grid_draws_the_smooth_steam_cartoon_of_the_same_float_df3_but_for_the_steepest_pixels
+  steam-like-df3 $<TARGET_FILE:hfvox> ${CMAKE_SOURCE_DIR}/scenes/steam_threshold.pov ${CMAKE_SOURCE_DIR}/scenes/steam_vdb.pov
+  Declare=Steam_Edges_Smooth=1)
+set_tests_properties(vdb.an_hfvox_grid_draws_the_smooth_steam_cartoon_of_the_same_float_df3_but_for_the_steepest_pixels
+  PROPERTIES ENVIRONMENT "VDB_RENDERS_TOLERANCE=--max-diff 0.06 --max-fraction 0.01")
 hfnpr_vdb_test(the_cartoon_of_a_grid_is_the_same_at_one_and_two_threads_with_antialiasing
   cone-threads $<TARGET_FILE:make_volume> ${CONE_SCENES}/cone_threshold.pov +A0.1)
 # The hyperfun density (issue 14): a HyperFun model drawn without voxels.

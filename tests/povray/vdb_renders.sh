@@ -12,6 +12,7 @@
 #   vdb_renders.sh cone-threads POVRAY MAKE_VOLUME IMGCMP SCENE OUT [POV-Ray options...]
 #       the pyopenvdb cone grid: SCENE with Cone_Vdb=1 at +WT1 and at +WT2
 # A cartoon of a grid must also have taken the exact search in the grid (HFNPR_STATS).
+# VDB_RENDERS_TOLERANCE="--max-diff D --max-fraction F" lets the images differ that much.
 set -euo pipefail
 kind=$1 povray=$2 tool=$3 imgcmp=$4 scene=$5 out=$6
 shift 6
@@ -50,4 +51,5 @@ esac
 if grep -q "npr media density" a.log && ! grep -q "npr media density: vdb grid, exact voxel search" b.log; then
   echo "FAIL: the grid's render did not take the exact search in the grid:"; grep "npr media" b.log; exit 1
 fi
-"$imgcmp" a.png b.png --diff-out diff.png
+# shellcheck disable=SC2086
+"$imgcmp" a.png b.png --diff-out diff.png ${VDB_RENDERS_TOLERANCE:-}

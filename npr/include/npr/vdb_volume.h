@@ -54,6 +54,8 @@ class VdbVolume {
   double background() const;
   // The largest value of the grid, its background included.
   double maxValue() const;
+  // The shortest edge of a voxel in world units.
+  double voxelSize() const;
   // Leaf nodes and the bytes the tree holds (for statistics).
   std::size_t leafCount() const;
   std::size_t memoryBytes() const;

@@ -5,6 +5,7 @@
 // (0 exact, N > 0: sampled N) on the command line. Cone_Vdb=1 reads cone.vdb instead, an
 // OpenVDB grid of the same samples over [-1, 1]^3 (world coordinates: no transform);
 // Cone_Direct=1 draws bench/accuracy/cone.hf (+L that folder) as a hyperfun density instead.
+// Cone_Edges=1 draws the level borders smooth; Cone_Gradual=W ramps the levels over W.
 #version 3.7;
 #ifndef (Cone_Vdb) #declare Cone_Vdb = 0; #end
 #ifndef (Cone_File) #if (Cone_Vdb) #declare Cone_File = "cone.vdb"; #else #declare Cone_File = "cone.df3"; #end #end
@@ -13,6 +14,8 @@
 #ifndef (Cone_Lights) #declare Cone_Lights = 0; #end
 #ifndef (Cone_Scattering) #declare Cone_Scattering = 0; #end
 #ifndef (Cone_Direct) #declare Cone_Direct = 0; #end
+#ifndef (Cone_Edges) #declare Cone_Edges = 0; #end
+#ifndef (Cone_Gradual) #declare Cone_Gradual = 0; #end
 
 camera { orthographic location <0, 0, -5> look_at <0, 0, 0> right x * 2.4 up y * 2.4 }
 background { rgb <0, 0, 0.5> }
@@ -33,6 +36,8 @@ box { #if (Cone_Vdb) -1, 1 #else 0, 1 #end
         [0.5 rgb 0.5]
         [0.8 rgb 1.0]
         #if (Cone_Crossing > 0) crossing sampled Cone_Crossing #else crossing exact #end
+        #if (Cone_Edges) edges smooth #end
+        #if (Cone_Gradual > 0) gradual Cone_Gradual #end
       }
       #if (Cone_Direct)  // the same field as a HyperFun model, drawn without voxels
         density { hyperfun "cone.hf" field bbox 0, 1 }

@@ -96,24 +96,37 @@ class NprMediaBinding
 		}
 
 		// The largest density within `voxels` voxels of depth t along the ray, from a few samples
-		// (npr/local_maximum.h; a density file only, else `found` itself).
+		// (npr/local_maximum.h; a density file or grid only, else `found` itself). A voxel is the
+		// finest axis's in the file's unit cube, the shortest edge of a grid's voxels.
 		npr::CrossingResult MaxNear(const Ray& ray, DBL depth, double voxels, const npr::CrossingResult& found) const
 		{
-			if(!finder)
+			if(!finder && !vdbFinder)
 				return found;
 			const npr::Ray r = CubeRay(ray);
-			const npr::Volume& v = finder->volume();
-			const double cells = std::max(v.nx(), std::max(v.ny(), v.nz()));
 			const double length = std::sqrt(r.direction.x * r.direction.x + r.direction.y * r.direction.y + r.direction.z * r.direction.z);
 			if(!(length > 0.0))
 				return found;
 			struct Voxels : npr::DensityFunction
 			{
-				const npr::VolumeCrossingFinder& finder;
-				explicit Voxels(const npr::VolumeCrossingFinder& f) : finder(f) {}
-				double operator()(const npr::Vec3& p) const { return finder.density(p); }
-			} density(*finder);
-			const npr::LocalMaximum m = npr::maximumNear(density, r, found.maxDepth, found.maxDensity, voxels / (cells * length), 0.0, depth);
+				const npr::VolumeCrossingFinder *finder;
+				const npr::VdbCrossingFinder *vdbFinder;
+				double operator()(const npr::Vec3& p) const
+				{
+					return finder ? finder->density(p) : vdbFinder->volume().density(vdbFinder->interpolation(), p);
+				}
+			} density;
+			density.finder = finder.get();
+			density.vdbFinder = vdbFinder.get();
+			double h; // `voxels` voxels as a step of the ray parameter
+			if(finder)
+			{
+				const npr::Volume& v = finder->volume();
+				const double cells = std::max(v.nx(), std::max(v.ny(), v.nz()));
+				h = voxels / (cells * length);
+			}
+			else
+				h = voxels * vdbFinder->volume().voxelSize() / length;
+			const npr::LocalMaximum m = npr::maximumNear(density, r, found.maxDepth, found.maxDensity, h, 0.0, depth);
 			npr::CrossingResult out = found;
 			out.maxDensity = m.density;
 			out.maxDepth = m.depth;
