@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Adaptive voxelize against --dense, end to end as a user runs it: the wall time of
 # `hfvox voxelize` (median of REPEAT runs) minus the start-up time of the same command at --res 1
-# (loading, compiling, writing a 1-sample file), one thread and two, for every model in models/;
+# (loading, compiling, writing a 1-sample file), one thread and two, for every model in models/,
+# each the fastest of REPEAT runs;
 # then steam at 1000³ into a sparse VDB, its wall time and peak memory (GNU time's maximum
 # resident set size). Ratios come from one run on one machine.
 #
@@ -29,8 +30,10 @@ settings() {
   esac
 }
 
-# median wall seconds of `hfvox voxelize MODEL ARGS...` over $repeat runs (bash's clock, to the
-# microsecond: GNU time's %e has only 10 ms steps, and adaptive runs take tens of milliseconds)
+# fastest wall seconds of `hfvox voxelize MODEL ARGS...` over $repeat runs (bash's clock, to the
+# microsecond: GNU time's %e has only 10 ms steps, and adaptive runs take tens of milliseconds;
+# the fastest, because other load only ever adds time, and what is left after subtracting the
+# start-up is small enough for a median to swing by half)
 wall() {
   local model=$1; shift
   local times=() t0 t1
@@ -40,7 +43,7 @@ wall() {
     t1=$EPOCHREALTIME
     times+=("$(awk -v a="$t0" -v b="$t1" 'BEGIN {printf "%.6f", b - a}')")
   done
-  printf '%s\n' "${times[@]}" | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'
+  printf '%s\n' "${times[@]}" | sort -g | head -n 1
 }
 
 echo "| model | culled | interval bounds | point evaluations | adaptive, 1 thread | --dense, 1 thread | dense / adaptive | adaptive, 2 threads | 1 thread / 2 threads |"
@@ -61,7 +64,7 @@ for model in "$here"/models/*.hf; do
     printf "| %s | %s | %s | %s | %.3f s | %.3f s | %.1f× | %.3f s | %.2f× |\n", n, c, b, e, A1, D1, D1 / A1, A2, A1 / A2 }'
 done
 echo
-echo "(start-up, the same command at --res 1, subtracted from every time; res ${res}³, df3-float, median of ${repeat}; boxes and ranges: settings() in this script)"
+echo "(start-up, the same command at --res 1, subtracted from every time; res ${res}³, df3-float, fastest of ${repeat}; boxes and ranges: settings() in this script)"
 echo
 /usr/bin/time -f "%e %M" -o "$work/big" "$hfvox" voxelize "$here/models/steam.hf" -o "$work/big.vdb" --res "$big" \
   --bbox -8,-8,-8,8,8,8 --format vdb --range 0,0.25 --threads 2 > "$work/big.txt"
