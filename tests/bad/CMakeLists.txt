@@ -99,7 +99,13 @@ bad_case(AnEndlessLoopStopsVoxelizeAtTheFirstPointAndWritesNothing --exit 1
   --message "endless_loop.hf: object 'my_model': a loop ran past the step limit (1000 iterations per point) at (-1, -1, -1)"
   --message "nothing was written"
   -- ${HFVOX} voxelize ${IN}/endless_loop.hf -o out.df3 --res 8 --bbox -1,-1,-1,1,1,1 --field f --max-steps 1000 --threads 1)
-bad_case(AnEndlessLoopStopsALargeVoxelizeWithinSecondsAtTheDefaultLimit --exit 1 --timeout 30
+# 30 s, or 90 s with the sanitizers' slowdown (build-sanitize/ compiles at -O1)
+if(BAD_SANITIZED)
+  set(ENDLESS_LOOP_TIMEOUT 90)
+else()
+  set(ENDLESS_LOOP_TIMEOUT 30)
+endif()
+bad_case(AnEndlessLoopStopsALargeVoxelizeWithinSecondsAtTheDefaultLimit --exit 1 --timeout ${ENDLESS_LOOP_TIMEOUT}
   --message "a loop ran past the step limit (100000 iterations per point)"
   -- ${HFVOX} voxelize ${IN}/endless_loop.hf -o out.df3 --res 200 --bbox -1,-1,-1,1,1,1 --field f)
 bad_case(AnEndlessLoopStopsSliceAndWritesNoImage --exit 1
