@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Adaptive voxelize against --dense, end to end as a user runs it: the wall time of
-# `hfvox voxelize` (median of REPEAT runs) minus the start-up time of the same command at --res 1
-# (loading, compiling, writing a 1-sample file), one thread and two, for every model in models/,
-# each the fastest of REPEAT runs;
+# `hfvox voxelize` minus the start-up time of the same command at --res 1 (loading, compiling,
+# writing a 1-sample file), one thread and two, for every model in models/, each the fastest of
+# REPEAT runs;
 # then steam at 1000³ into a sparse VDB, its wall time and peak memory (GNU time's maximum
 # resident set size). Ratios come from one run on one machine.
 #

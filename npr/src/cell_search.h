@@ -79,6 +79,23 @@ inline bool isSearchable(const Ray& ray, double t0, double t1, const double* thr
   return t1 > t0;
 }
 
+// Every level reached and nothing else wanted: neither the exact maximum nor the maximum near a
+// threshold (CrossingOptions::maxWindow) beyond what searchCells' own done() test gives.
+inline bool nothingLeftToFind(const CrossingResult& r, int count, const CrossingOptions& opt) {
+  return r.level == count && !opt.exactMaxDensity && !(opt.maxWindow > 0);
+}
+
+// Clips [ta, tb] to the slab lo <= o + t d < hi of one axis. False when the ray runs parallel to
+// the slab outside it (then [ta, tb] is left as it was).
+inline bool clipToSlab(double o, double d, double lo, double hi, double& ta, double& tb) {
+  if (d == 0.0) return o >= lo && o < hi;
+  double e0 = (lo - o) / d, e1 = (hi - o) / d;
+  if (e0 > e1) std::swap(e0, e1);
+  ta = std::max(ta, e0);
+  tb = std::min(tb, e1);
+  return true;
+}
+
 // Every pending level that `density` reaches (with the reach tolerance) is reached at t.
 inline void reachLevelsAt(double density, double t, const double* T, int count, double reachTol,
                           CrossingResult& r) {

@@ -260,17 +260,9 @@ CrossingResult VdbCrossingFinder::Impl::exact(VdbAccessor& acc, const Ray& ray, 
   bool meets = !empty;
   const double o[3] = {ray.origin.x, ray.origin.y, ray.origin.z};
   const double d[3] = {ray.direction.x, ray.direction.y, ray.direction.z};
-  for (int a = 0; a < 3 && meets; ++a) {
-    const double lo = double(grid[a].cmin) + grid[a].shift, hi = double(grid[a].cmax + 1) + grid[a].shift;
-    if (d[a] == 0.0) {
-      meets = o[a] >= lo && o[a] < hi;
-      continue;
-    }
-    double e0 = (lo - o[a]) / d[a], e1 = (hi - o[a]) / d[a];
-    if (e0 > e1) std::swap(e0, e1);
-    ta = std::max(ta, e0);
-    tb = std::min(tb, e1);
-  }
+  for (int a = 0; a < 3 && meets; ++a)
+    meets = detail::clipToSlab(o[a], d[a], double(grid[a].cmin) + grid[a].shift,
+                               double(grid[a].cmax + 1) + grid[a].shift, ta, tb);
   if (!meets || !(tb > ta)) {
     detail::reachLevelsAt(outside, t0, T, count, reachTol, r);
     r.maxDensity = outside;

@@ -1,22 +1,11 @@
 #include "npr/volume.h"
 
 #include <cmath>
-#include <cstdint>
 #include <cstring>
 #include <stdexcept>
 #include <string>
 
 namespace npr {
-
-namespace {
-
-// n zero samples: fresh kernel pages, zeroed as they are first written (npr/zeroed_allocator.h).
-template <typename T>
-void zeroSamples(SampleArray<T>& samples, std::size_t n) {
-  samples.resize(n);
-}
-
-}  // namespace
 
 int sampleBytes(SampleType type) {
   switch (type) {
@@ -56,12 +45,13 @@ Volume::Volume(int nx, int ny, int nz, const Df3Format& format) : format_(format
   nx_ = nx;
   ny_ = ny;
   nz_ = nz;
+  // n zero samples: fresh kernel pages, zeroed as they are first written (npr/zeroed_allocator.h).
   const std::size_t n = sampleCount();
   switch (format.type) {
-    case SampleType::UInt8: zeroSamples(u8_, n); break;
-    case SampleType::UInt16: zeroSamples(u16_, n); break;
-    case SampleType::UInt32: zeroSamples(u32_, n); break;
-    case SampleType::Float32: zeroSamples(f32_, n); break;
+    case SampleType::UInt8: u8_.resize(n); break;
+    case SampleType::UInt16: u16_.resize(n); break;
+    case SampleType::UInt32: u32_.resize(n); break;
+    case SampleType::Float32: f32_.resize(n); break;
   }
 }
 

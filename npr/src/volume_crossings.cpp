@@ -152,24 +152,15 @@ CrossingResult VolumeCrossingFinder::Impl::exact(const Ray& ray, double t0, doub
   CrossingResult r;
   const double reachTol = std::max(0.0, opt.reachTolerance);
   // Densities are >= 0 everywhere (also outside the data), so these are reached at once.
-  while (r.level < count && T[r.level] - reachTol <= 0.0) r.firstCrossing[std::size_t(r.level++)] = t0;
-  if (r.level == count && !opt.exactMaxDensity && !(opt.maxWindow > 0)) return r;
+  detail::reachLevelsAt(0.0, t0, T, count, reachTol, r);
+  if (detail::nothingLeftToFind(r, count, opt)) return r;
 
   // Clip the segment to the data's domain [0,1)^3 on non-periodic axes (density 0 outside).
   const double o[3] = {ray.origin.x, ray.origin.y, ray.origin.z};
   const double d[3] = {ray.direction.x, ray.direction.y, ray.direction.z};
   double ta = t0, tb = t1;
-  for (int a = 0; a < 3; ++a) {
-    if (grid[a].periodic) continue;
-    if (d[a] == 0.0) {
-      if (!(o[a] >= 0.0 && o[a] < 1.0)) return r;
-      continue;
-    }
-    double e0 = (0.0 - o[a]) / d[a], e1 = (1.0 - o[a]) / d[a];
-    if (e0 > e1) std::swap(e0, e1);
-    ta = std::max(ta, e0);
-    tb = std::min(tb, e1);
-  }
+  for (int a = 0; a < 3; ++a)
+    if (!grid[a].periodic && !detail::clipToSlab(o[a], d[a], 0.0, 1.0, ta, tb)) return r;
   if (!(tb > ta)) return r;
   Cells cells{*this};
   detail::searchCells(cells, ray, ta, tb, t1 - t0, T, count, opt, r);

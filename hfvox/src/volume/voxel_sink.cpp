@@ -7,18 +7,15 @@ void DenseVolumeSink::fill(int, const SampleBlock& b, double d) {
   npr::Volume one(1, 1, 1, volume_.format());
   one.setDensity(0, d);
   const std::uint32_t raw = one.raw(0);
-  if (raw == 0 && starts_zero_) {
-    // Culled empty space: the samples are +0 already, but their memory may not exist yet (the
-    // kernel zeroes a page when it is first touched). Touch each row here, so that this worker
-    // pays for zeroing its share instead of the file writer paying for all of it, serially.
-    for (int k = b.lo[2]; k < b.hi[2]; ++k)
-      for (int j = b.lo[1]; j < b.hi[1]; ++j) volume_.setRaw(volume_.index(b.lo[0], j, k), 0);
-    return;
-  }
+  // Culled empty space in a new volume: the samples are +0 already, but their memory may not
+  // exist yet (the kernel zeroes a page when it is first touched). The first sample of each row
+  // is written all the same, so that this worker pays for zeroing its share instead of the file
+  // writer paying for all of it, serially.
+  const int width = raw == 0 && starts_zero_ ? 1 : b.size(0);
   for (int k = b.lo[2]; k < b.hi[2]; ++k)
     for (int j = b.lo[1]; j < b.hi[1]; ++j) {
       const std::size_t row = volume_.index(b.lo[0], j, k);
-      for (int i = 0; i < b.size(0); ++i) volume_.setRaw(row + i, raw);
+      for (int i = 0; i < width; ++i) volume_.setRaw(row + i, raw);
     }
 }
 

@@ -107,15 +107,15 @@ Interval gradient_noise_range(const NoiseTables& tables, const Interval* box) {
   // Beyond 2^52 a cell's corner k + 1 is not representable apart from k (found by fuzz_interval:
   // a loop over such cells never ended): the documented range answers there.
   constexpr double kExactCells = 4503599627370496.0;
-  double first[3], cells = 1;
-  long count[3];
+  double first[3], span[3], cells = 1;  // per axis: the first cell, how many the box meets
   for (int i = 0; i < 3; ++i) {
     if (!(std::fabs(box[i].lo) < kExactCells && std::fabs(box[i].hi) < kExactCells)) return all;
     first[i] = std::floor(box[i].lo);
-    cells *= std::floor(box[i].hi) - first[i] + 1;
+    span[i] = std::floor(box[i].hi) - first[i] + 1;
+    cells *= span[i];
   }
   if (!(cells <= kMaxCells)) return all;
-  for (int i = 0; i < 3; ++i) count[i] = long(std::floor(box[i].hi) - first[i]) + 1;
+  const long count[3] = {long(span[0]), long(span[1]), long(span[2])};
   Interval n;
   bool any = false;
   Piece p;
