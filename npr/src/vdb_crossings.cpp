@@ -254,7 +254,7 @@ CrossingResult VdbCrossingFinder::Impl::exact(VdbAccessor& acc, const Ray& ray, 
   const double reachTol = std::max(0.0, opt.reachTolerance);
   // Densities are >= 0 everywhere, so these are reached at once.
   detail::reachLevelsAt(0.0, t0, T, count, reachTol, r);
-  if (r.level == count && !opt.exactMaxDensity) return r;
+  if (detail::nothingLeftToFind(r, count, opt)) return r;
   // Clip the segment to the cells; beyond them the density is `outside`.
   double ta = t0, tb = t1;
   bool meets = !empty;
@@ -271,7 +271,7 @@ CrossingResult VdbCrossingFinder::Impl::exact(VdbAccessor& acc, const Ray& ray, 
   if (ta > t0) {
     detail::reachLevelsAt(outside, t0, T, count, reachTol, r);
     r.maxDensity = outside;
-    if (r.level == count && !opt.exactMaxDensity) return r;
+    if (detail::nothingLeftToFind(r, count, opt)) return r;
   }
   Cells cells{*this, acc};
   detail::searchCells(cells, ray, ta, tb, t1 - t0, T, count, opt, r);

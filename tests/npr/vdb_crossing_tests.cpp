@@ -165,6 +165,23 @@ TEST(VdbCrossings, ALevelBeyondTheNodesIsReachedWhereTheRayLeavesThem) {
   EXPECT_NEAR(3.5 + r.firstCrossing[0], 7.75, 1e-6);  // 0.4 * f = 0.3 at f = 3/4 past centre 7
 }
 
+TEST(VdbCrossings, ABackgroundThatReachesEveryLevelStillLeavesTheMaximumNearAThresholdToFind) {
+  // Background 0.21 reaches the one threshold 0.2 where the ray meets the grid, but lies in its
+  // window [0.15, 0.25] (edges smooth, gradual): the leaf of 0.6 the ray then crosses must raise
+  // the maximum beyond the window, as the DF3 finder's search would.
+  openvdb::initialize();
+  openvdb::FloatGrid::Ptr g = openvdb::FloatGrid::create(0.21f);
+  g->tree().touchLeaf(openvdb::Coord(0, 0, 0))->fill(0.6f);
+  auto vdb = npr_test::readBack("window.vdb", g);
+  VdbCrossingFinder finder(vdb, Interpolation::Trilinear);
+  const double T[] = {0.2};
+  CrossingOptions opt;
+  opt.maxWindow = 0.05;
+  const CrossingResult r = finder.find(Ray{{-40.5, 3.5, 3.5}, {1, 0, 0}}, 0, 100, T, 1, opt);
+  ASSERT_EQ(r.level, 1);
+  EXPECT_GE(r.maxDensity, T[0] + opt.maxWindow);
+}
+
 TEST(VdbCrossings, TwoThreadsSearchingAtOnceGetTheResultsOfOne) {
   std::mt19937 rng(9);
   auto v = npr_test::paddedRandomVolume(20, 20, 20, rng);
