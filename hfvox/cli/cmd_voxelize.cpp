@@ -155,12 +155,27 @@ int run_voxelize(const std::vector<std::string>& args) {
     } else {
       npr::Volume vol(grid.res[0], grid.res[1], grid.res[2], volume::df3_format(format));
       volume::DenseVolumeSink sink(vol, true);
-      // The file is written as the volume fills, z slab by z slab, while the workers go on.
+      // The file is written as the volume fills, z slab by z slab, while the workers go on;
+      // planes nothing was written into are zeros the writer need not read.
       npr::Df3Writer writer(outputs[f], vol);
-      job.samples_ready = [&](std::uint64_t n) { writer.writeSamples(n); };
+      const std::size_t plane = std::size_t(grid.res[0]) * std::size_t(grid.res[1]);
+      int next_plane = 0;
+      auto write_planes_before = [&](std::uint64_t end) {  // in runs of planes alike
+        const int ready = static_cast<int>(std::min<std::uint64_t>(end / plane, std::uint64_t(grid.res[2])));
+        while (next_plane < ready) {
+          const bool untouched = sink.plane_untouched(next_plane);
+          int last = next_plane + 1;
+          while (last < ready && sink.plane_untouched(last) == untouched) ++last;
+          if (untouched) writer.skipZeros(last * plane);
+          else writer.writeSamples(last * plane);
+          next_plane = last;
+        }
+      };
+      job.samples_ready = write_planes_before;
       st = voxelize_model(sm, model, job, sink);
       bar.finish();
       refuse_if_every_sample_failed(outputs[f], st);  // the writer then leaves nothing behind
+      write_planes_before(grid.voxel_count());
       writer.commit();
     }
     const std::string summary = summary_line(outputs[f], grid, sm.quantity, sopt.range, st, threads);

@@ -29,17 +29,37 @@ void putLE(std::vector<std::uint8_t>& out, std::uint32_t v, int width) {
   for (int b = 0; b < width; ++b) out.push_back(std::uint8_t(v >> (8 * b)));
 }
 
+// The first sample of f[first, end) that is NaN or infinite (all exponent bits set), or end.
+// Each run of samples is first tested as a whole, branch-free (the compiler vectorises the
+// test), so that a finite volume, the usual case, costs one pass at memory speed.
+std::size_t firstNonFinite(const float* f, std::size_t first, std::size_t end) {
+  constexpr std::uint32_t kExponent = 0x7f800000u;
+  constexpr std::size_t kRun = 4096;
+  for (std::size_t run = first; run < end; run += kRun) {
+    const std::size_t stop = std::min(end, run + kRun);
+    std::uint32_t any = 0;
+    for (std::size_t n = run; n < stop; ++n) {
+      std::uint32_t bits;
+      std::memcpy(&bits, f + n, sizeof bits);
+      any |= std::uint32_t((bits & kExponent) == kExponent);
+    }
+    if (any)
+      for (std::size_t n = run; n < stop; ++n)
+        if (!std::isfinite(f[n])) return n;
+  }
+  return end;
+}
+
 // Samples [first, end) of a Float32 volume must be finite: a reader refuses NaN and infinities.
 void checkFloats(const Volume& v, std::size_t first, std::size_t end, const std::string& name) {
   if (v.type() != SampleType::Float32) return;
   const auto& f = v.samplesFloat();
-  for (std::size_t n = first; n < end; ++n)
-    if (!std::isfinite(f[n])) {
-      const std::size_t nx = std::size_t(v.nx()), ny = std::size_t(v.ny());
-      fail(name, std::string("cannot write a ") + (std::isnan(f[n]) ? "NaN" : "infinite") +
-                     " Float sample (at x=" + std::to_string(n % nx) + " y=" +
-                     std::to_string((n / nx) % ny) + " z=" + std::to_string(n / (nx * ny)) + ")");
-    }
+  const std::size_t n = firstNonFinite(f.data(), first, end);
+  if (n == end) return;
+  const std::size_t nx = std::size_t(v.nx()), ny = std::size_t(v.ny());
+  fail(name, std::string("cannot write a ") + (std::isnan(f[n]) ? "NaN" : "infinite") + " Float sample (at x=" +
+                 std::to_string(n % nx) + " y=" + std::to_string((n / nx) % ny) + " z=" +
+                 std::to_string(n / (nx * ny)) + ")");
 }
 
 // The file's bytes go out in pieces of at most this many bytes (no second copy of the volume).
@@ -156,6 +176,33 @@ void Df3Writer::writeSamples(std::size_t end) {
     emitSamples(w.volume, w.written, end, [&](const std::uint8_t* p, std::size_t n) { w.file.write(p, n); });
   } catch (const std::runtime_error& e) {
     if (dynamic_cast<const Df3Error*>(&e)) throw;
+    throw Df3Error(e.what());
+  }
+  w.written = end;
+}
+
+void Df3Writer::skipZeros(std::size_t end) {
+  Impl& w = *impl_;
+  end = std::min(end, w.volume.sampleCount());
+  if (end <= w.written) return;
+  const Df3Format& f = w.volume.format();
+  try {
+    if (f.kind == Df3Kind::Extended && f.encoding == Df3Encoding::Text) {
+      // "0" for each sample (as emitSamples writes a zero of any type), one x row per line.
+      const std::size_t nx = std::size_t(w.volume.nx());
+      std::string text;
+      for (std::size_t i = w.written; i < end; ++i) {
+        text += (i + 1) % nx == 0 ? "0\n" : "0 ";
+        if (text.size() >= kChunkBytes) {
+          w.file.write(text.data(), text.size());
+          text.clear();
+        }
+      }
+      w.file.write(text.data(), text.size());
+    } else {
+      w.file.writeZeros((end - w.written) * std::size_t(sampleBytes(f.type)));
+    }
+  } catch (const std::runtime_error& e) {
     throw Df3Error(e.what());
   }
   w.written = end;

@@ -1,5 +1,6 @@
 // DF3 files written by npr read back to the same samples and format, in every format.
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -9,6 +10,8 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "npr/df3.h"
 #include "volume_test_util.h"
@@ -186,6 +189,84 @@ TEST(Df3RoundTrip, AMostlyEmptyVolumeReadsBackWholeAndTakesLittleDisk) {
     struct stat st {};
     ASSERT_EQ(::stat(path.c_str(), &st), 0);
     EXPECT_LT(std::size_t(st.st_blocks) * 512, v.sampleCount() * 4 / 8) << "the zeros took disk space";
+  }
+}
+
+// The holes of a file, as [start, end) byte ranges (SEEK_DATA / SEEK_HOLE).
+std::vector<std::pair<off_t, off_t>> holesOf(const std::string& path) {
+  std::vector<std::pair<off_t, off_t>> holes;
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  const off_t size = ::lseek(fd, 0, SEEK_END);
+  for (off_t at = 0; at < size;) {
+    const off_t hole = ::lseek(fd, at, SEEK_HOLE);
+    if (hole < 0 || hole >= size) break;
+    off_t data = ::lseek(fd, hole, SEEK_DATA);
+    if (data < 0) data = size;
+    holes.emplace_back(hole, data);
+    at = data;
+  }
+  ::close(fd);
+  return holes;
+}
+
+// Each hole splits a file's data into one more extent, and a file of many extents is slow to
+// free: only long runs of zeros become holes.
+TEST(Df3RoundTrip, ShortRunsOfZerosAreWrittenAndOnlyLongOnesBecomeHoles) {
+  TempDir dir;
+  Volume v(128, 128, 64, npr_test::extendedFloat(false));  // a plane is 64 KiB of samples
+  for (std::size_t n = 0; n < v.sampleCount(); ++n) v.setDensity(n, 0.5);
+  const std::size_t plane = 128 * 128;
+  for (std::size_t n = 10 * plane; n < 10 * plane + 4096; ++n) v.setDensity(n, 0.0);  // 16 KiB
+  for (std::size_t n = 30 * plane; n < 34 * plane; ++n) v.setDensity(n, 0.0);         // 256 KiB
+  const std::string path = dir.file("runs.df3");
+  writeDf3File(path, v);
+  expectSameVolume(v, readDf3File(path));
+  const off_t head = off_t(encodeDf3(v, path).size() - v.sampleCount() * 4);
+  const auto holes = holesOf(path);
+  ASSERT_EQ(holes.size(), 1u) << "the 16 KiB run became a hole, or the 256 KiB one did not";
+  EXPECT_GE(holes[0].first, head + off_t(30 * plane * 4));
+  EXPECT_LE(holes[0].second, head + off_t(34 * plane * 4));
+  EXPECT_GE(holes[0].second - holes[0].first, off_t(4 * plane * 4 - 8192));
+}
+
+// skipZeros: planes the caller knows are zero are not read (here their memory holds something
+// else, which must not reach the file), and the file is the one writeDf3File writes for the
+// volume with those planes zero, in every encoding.
+TEST(Df3RoundTrip, SamplesSkippedAsZerosReadBackAsZerosInEveryEncoding) {
+  TempDir dir;
+  std::vector<Df3Format> formats = {npr_test::stockFormat(SampleType::UInt8), npr_test::stockFormat(SampleType::UInt16),
+                                    npr_test::stockFormat(SampleType::UInt32)};
+  for (Df3Encoding e : {Df3Encoding::Binary, Df3Encoding::Text})
+    for (Endian en : {Endian::Little, Endian::Big}) {
+      Df3Format f = npr_test::extendedFloat(false);
+      f.encoding = e;
+      f.endian = en;
+      formats.push_back(f);
+    }
+  for (const Df3Format& f : formats) {
+    for (int nx : {5, 128}) {  // planes shorter and longer than a hole needs
+      Volume v(nx, 128, 6, f), zeroed(nx, 128, 6, f);
+      const std::size_t plane = std::size_t(nx) * 128;
+      for (std::size_t n = 0; n < v.sampleCount(); ++n) {
+        v.setDensity(n, 0.25 + 0.5 * double(n % 7) / 7.0);
+        const std::size_t k = n / plane;
+        if (k != 1 && k != 3 && k != 4) zeroed.setDensity(n, v.density(n));
+      }
+      const std::string path = dir.file("skip.df3");
+      {
+        Df3Writer w(path, v);
+        w.writeSamples(plane);
+        w.skipZeros(2 * plane);
+        w.writeSamples(3 * plane);
+        w.skipZeros(5 * plane);
+        w.commit();
+      }
+      std::ifstream in(path, std::ios::binary);
+      const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      SCOPED_TRACE(std::string(sampleTypeName(f.type)) + (f.encoding == Df3Encoding::Text ? " text" : "") +
+                   " nx=" + std::to_string(nx));
+      EXPECT_EQ(bytes, encodeDf3(zeroed, path));
+    }
   }
 }
 

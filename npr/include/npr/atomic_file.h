@@ -31,6 +31,8 @@ class AtomicFile {
   // Writes all of `data` at the current offset of fd(), leaving whole 4 KiB file blocks of zeros
   // as holes (they read back as zeros). Throws std::runtime_error naming path.
   void write(const void* data, std::size_t size);
+  // Writes `size` zero bytes, as a hole where the run is long enough.
+  void writeZeros(std::size_t size);
   // Flushes the file to disk and puts it in place as `path`. Throws std::runtime_error naming
   // `path` (the temporary is then discarded and a previous `path` left as it was).
   void commit();

@@ -104,6 +104,9 @@ class Df3Writer {
   Df3Writer& operator=(const Df3Writer&) = delete;
   // Samples up to (not including) index `end` are final: writes those not yet written.
   void writeSamples(std::size_t end);
+  // The same for samples the caller knows are all zero (memory never written, say): they are
+  // not read, and a long run of them becomes a hole in the file (text: written as zeros).
+  void skipZeros(std::size_t end);
   void commit();  // writes the rest and puts the file in place
 
  private:
