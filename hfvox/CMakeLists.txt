@@ -29,7 +29,7 @@ endif()
 target_include_directories(hfvox_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(hfvox_core PUBLIC Threads::Threads npr ${CMAKE_DL_LIBS} PRIVATE hfnpr::sleef OpenVDB::openvdb)
+target_link_libraries(hfvox_core PUBLIC Threads::Threads npr ${CMAKE_DL_LIBS} PRIVATE hfnpr::sleef)
 # Slice images go through OpenImageIO, whose ~260 shared libraries take longer to load than a
 # 200^3 voxelize: they live in a module that hfvox loads only for `slice` and `stack`
 # (src/volume/slice_image_io.h).
@@ -39,6 +39,15 @@ target_link_libraries(hfvox_images PRIVATE npr OpenImageIO::OpenImageIO)
 set_target_properties(hfvox_images PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_compile_definitions(hfvox_core PRIVATE HFVOX_IMAGES_MODULE_PATH="$<TARGET_FILE:hfvox_images>")
 add_dependencies(hfvox_core hfvox_images)
+# OpenVDB alike: linking libopenvdb costs every process about 70 ms of symbol relocation at start,
+# more than a 200^3 voxelize of the steam; only the commands that read or write VDB files load
+# this module (src/volume/vdb_backend.h).
+add_library(hfvox_vdb MODULE src/volume/vdb/openvdb_io.cpp src/volume/atomic_output.cpp)
+target_include_directories(hfvox_vdb PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(hfvox_vdb PRIVATE npr OpenVDB::openvdb)
+set_target_properties(hfvox_vdb PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+target_compile_definitions(hfvox_core PRIVATE HFVOX_VDB_MODULE_PATH="$<TARGET_FILE:hfvox_vdb>")
+add_dependencies(hfvox_core hfvox_vdb)
 target_compile_options(hfvox_core PRIVATE -Wall -Wextra)
 
 file(GLOB HFVOX_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
@@ -47,3 +56,6 @@ target_include_directories(hfvox PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hfvox PRIVATE hfvox_core npr)
 target_compile_definitions(hfvox PRIVATE HFVOX_VERSION="${PROJECT_VERSION}")
 target_compile_options(hfvox PRIVATE -Wall -Wextra)
+# npr links OpenVDB for the renderer's VDB reader, which hfvox does not use: without
+# --as-needed the executable would still load libopenvdb at start.
+target_link_options(hfvox PRIVATE "LINKER:--as-needed")

@@ -1,180 +1,55 @@
+// VDB files through the module that links OpenVDB (volume/vdb_backend.h).
 #include "volume/vdb_file.h"
 
-#include <openvdb/openvdb.h>
-
 #include <algorithm>
-#include <atomic>
 #include <cstring>
-#include <limits>
 #include <stdexcept>
 
-#include "volume/atomic_output.h"
+#include "volume/module_loader.h"
+#include "volume/vdb_backend.h"
+
+#ifndef HFVOX_VDB_MODULE_PATH
+#define HFVOX_VDB_MODULE_PATH ""
+#endif
 
 namespace hfvox::volume {
-namespace {
 
-void init_vdb() {
-  static const bool done = [] {
-    openvdb::initialize();
-    return true;
-  }();
-  (void)done;
+const VdbBackend& vdb_backend() {
+  static const VdbBackend* backend = static_cast<const VdbBackend*>(
+      load_module("hfvox_vdb.so", "HFVOX_VDB_MODULE", HFVOX_VDB_MODULE_PATH, "hfvox_vdb_backend", "VDB (OpenVDB)"));
+  return *backend;
 }
 
-}  // namespace
-
-// ---- the sparse grid ----
-
-namespace {
-
-constexpr int kLeaf = 8;  // openvdb::FloatTree's leaf nodes: 8³ voxels
-
-openvdb::math::Transform::Ptr grid_transform(const SampleGrid& grid) {
-  const Box3& b = grid.box;
-  const openvdb::Vec3d size((b.hi[0] - b.lo[0]) / grid.res[0], (b.hi[1] - b.lo[1]) / grid.res[1],
-                            (b.hi[2] - b.lo[2]) / grid.res[2]);
-  openvdb::math::Transform::Ptr xf = openvdb::math::Transform::createLinearTransform(1.0);
-  xf->postScale(size);
-  xf->postTranslate(openvdb::Vec3d(b.lo[0], b.lo[1], b.lo[2]) + 0.5 * size);
-  return xf;
-}
-
-// The aligned 8³ region holding sample (i, j, k), cut to the grid.
-SampleBlock region_of(int i, int j, int k, const std::array<int, 3>& res) {
-  SampleBlock r;
-  const int at[3] = {i, j, k};
-  for (int a = 0; a < 3; ++a) {
-    r.lo[a] = at[a] / kLeaf * kLeaf;
-    r.hi[a] = std::min(res[a], r.lo[a] + kLeaf);
-  }
-  return r;
-}
-
-}  // namespace
-
-struct VdbGridSink::Impl {
-  SampleGrid grid;
-  std::uint64_t max_bytes = 0;
-  std::string over_budget;
-  std::atomic<std::uint64_t> leaf_bytes{0};
-  std::vector<openvdb::FloatTree::Ptr> trees;  // one per worker, merged by finish()
-  openvdb::FloatGrid::Ptr result;
-
-  // One whole region's samples (value(i, j, k) for sample lo + (i, j, k)) into a tree.
-  template <class Value>
-  void put_region(openvdb::FloatTree& tree, const SampleBlock& r, Value value) {
-    bool all_zero = true, all_same = true;
-    const float first = value(0, 0, 0);
-    for (int k = 0; k < r.size(2); ++k)
-      for (int j = 0; j < r.size(1); ++j)
-        for (int i = 0; i < r.size(0); ++i) {
-          const float v = value(i, j, k);
-          all_zero &= v == 0.0f;
-          all_same &= v == first;
-        }
-    if (all_zero) return;
-    const openvdb::Coord origin(r.lo[0], r.lo[1], r.lo[2]);
-    if (all_same && r.count() == std::size_t(kLeaf) * kLeaf * kLeaf) {
-      tree.addTile(1, origin, first, true);
-      return;
-    }
-    using Leaf = openvdb::FloatTree::LeafNodeType;
-    if (max_bytes && leaf_bytes.fetch_add(sizeof(Leaf)) + sizeof(Leaf) > max_bytes) throw std::runtime_error(over_budget);
-    auto* leaf = new Leaf(origin, 0.0f, false);
-    for (int k = 0; k < r.size(2); ++k)
-      for (int j = 0; j < r.size(1); ++j)
-        for (int i = 0; i < r.size(0); ++i) {
-          const float v = value(i, j, k);
-          if (v != 0.0f) leaf->setValueOn(openvdb::Coord(r.lo[0] + i, r.lo[1] + j, r.lo[2] + k), v);
-        }
-    tree.addLeaf(leaf);
-  }
-};
-
-VdbGridSink::VdbGridSink(const SampleGrid& grid, std::uint64_t max_bytes, std::string over_budget)
-    : impl_(std::make_unique<Impl>()) {
-  init_vdb();
-  if (grid.centring != SampleCentring::Voxel)
-    throw std::invalid_argument("a VDB grid needs voxel-centred samples");
-  impl_->grid = grid;
-  impl_->max_bytes = max_bytes;
-  impl_->over_budget = std::move(over_budget);
+VdbGridSink::VdbGridSink(const SampleGrid& grid, std::uint64_t max_bytes, std::string over_budget) {
+  if (grid.centring != SampleCentring::Voxel) throw std::invalid_argument("a VDB grid needs voxel-centred samples");
+  tree_ = vdb_backend().tree_builder(grid, max_bytes, std::move(over_budget));
 }
 
 VdbGridSink::~VdbGridSink() = default;
-
-void VdbGridSink::begin(int workers) {
-  impl_->trees.clear();
-  for (int w = 0; w < workers; ++w) impl_->trees.push_back(std::make_shared<openvdb::FloatTree>(0.0f));
-  impl_->result.reset();
-}
-
-void VdbGridSink::fill(int worker, const SampleBlock& b, double d) {
-  const float v = float(d);
-  if (v == 0.0f) return;  // the background
-  for (int k = b.lo[2]; k < b.hi[2]; k += kLeaf)
-    for (int j = b.lo[1]; j < b.hi[1]; j += kLeaf)
-      for (int i = b.lo[0]; i < b.hi[0]; i += kLeaf) {
-        SampleBlock r = region_of(i, j, k, impl_->grid.res);
-        for (int a = 0; a < 3; ++a) {
-          r.lo[a] = std::max(r.lo[a], b.lo[a]);
-          r.hi[a] = std::min(r.hi[a], b.hi[a]);
-        }
-        const SampleBlock whole = region_of(i, j, k, impl_->grid.res);
-        if (r.count() != whole.count())
-          throw std::logic_error("VdbGridSink::fill: a block that cuts an 8³ region");
-        impl_->put_region(*impl_->trees[worker], whole, [v](int, int, int) { return v; });
-      }
-}
-
-void VdbGridSink::store(int worker, const SampleBlock& b, const double* d) {
-  const SampleBlock r = region_of(b.lo[0], b.lo[1], b.lo[2], impl_->grid.res);
-  if (r.lo != b.lo || r.hi != b.hi) throw std::logic_error("VdbGridSink::store: a block that is not one 8³ region");
-  const int nx = b.size(0), ny = b.size(1);
-  impl_->put_region(*impl_->trees[worker], r,
-                    [&](int i, int j, int k) { return float(d[(std::size_t(k) * ny + j) * nx + i]); });
-}
-
-void VdbGridSink::finish() {
-  openvdb::FloatTree::Ptr tree = impl_->trees.empty() ? std::make_shared<openvdb::FloatTree>(0.0f) : impl_->trees[0];
-  for (std::size_t w = 1; w < impl_->trees.size(); ++w) tree->merge(*impl_->trees[w]);  // disjoint regions
-  impl_->trees.clear();
-  openvdb::FloatGrid::Ptr g = openvdb::FloatGrid::create(tree);
-  g->setName("density");
-  g->setGridClass(openvdb::GRID_FOG_VOLUME);
-  g->setTransform(grid_transform(impl_->grid));
-  impl_->result = g;
-}
-
-std::size_t VdbGridSink::leaf_nodes() const { return impl_->result ? impl_->result->tree().leafCount() : 0; }
-
+void VdbGridSink::begin(int workers) { tree_->begin(workers); }
+void VdbGridSink::fill(int worker, const SampleBlock& b, double d) { tree_->fill(worker, b, d); }
+void VdbGridSink::store(int worker, const SampleBlock& b, const double* d) { tree_->store(worker, b, d); }
+void VdbGridSink::finish() { tree_->finish(); }
 void VdbGridSink::write(const std::string& path, const std::string& description) const {
-  if (!impl_->result) throw std::logic_error("VdbGridSink::write before finish()");
-  openvdb::GridBase::Ptr g = impl_->result->copyGrid();  // shares the tree; its own metadata
-  g->insertMeta("description", openvdb::StringMetadata(description));
-  write_atomically(path, [&](const std::string& tmp) {
-    try {
-      openvdb::io::File file(tmp);
-      file.write({g});
-      file.close();
-    } catch (const openvdb::Exception& e) {
-      throw std::runtime_error(path + ": cannot write the VDB file: " + e.what());
-    }
-  });
+  tree_->write(path, description);
 }
+std::size_t VdbGridSink::leaf_nodes() const { return tree_->leaf_nodes(); }
 
 void write_vdb_file(const std::string& path, const npr::Volume& volume, const SampleGrid& grid,
                     const std::string& description) {
   if (grid.centring != SampleCentring::Voxel || volume.nx() != grid.res[0] || volume.ny() != grid.res[1] ||
       volume.nz() != grid.res[2])
     throw std::invalid_argument(path + ": the VDB grid needs a voxel-centred grid of the volume's size");
+  constexpr int kLeaf = 8;  // the tree's leaf nodes: each aligned 8³ region is stored whole
   VdbGridSink sink(grid);
   sink.begin(1);
   std::vector<double> d(std::size_t(kLeaf) * kLeaf * kLeaf);
   for (int k = 0; k < grid.res[2]; k += kLeaf)
     for (int j = 0; j < grid.res[1]; j += kLeaf)
       for (int i = 0; i < grid.res[0]; i += kLeaf) {
-        const SampleBlock r = region_of(i, j, k, grid.res);
+        SampleBlock r;
+        r.lo = {i, j, k};
+        for (int a = 0; a < 3; ++a) r.hi[a] = std::min(grid.res[a], r.lo[a] + kLeaf);
         std::size_t n = 0;
         for (int z = r.lo[2]; z < r.hi[2]; ++z)
           for (int y = r.lo[1]; y < r.hi[1]; ++y)
@@ -186,83 +61,19 @@ void write_vdb_file(const std::string& path, const npr::Volume& volume, const Sa
 }
 
 bool looks_like_vdb(const void* data, std::size_t size) {
+  // OpenVDB's file magic (openvdb::OPENVDB_MAGIC, "VDB " as a 64-bit integer), written in
+  // native (little-endian) byte order.
+  constexpr std::int64_t kMagic = 0x56444220;
   if (size < 8) return false;
   std::int64_t magic = 0;
-  std::memcpy(&magic, data, 8);  // OpenVDB writes its 64-bit magic in native (little) byte order
-  return magic == openvdb::OPENVDB_MAGIC;
+  std::memcpy(&magic, data, 8);
+  return magic == kMagic;
 }
 
-std::vector<VdbGridSummary> read_vdb_summary(const std::string& path) {
-  init_vdb();
-  std::vector<VdbGridSummary> out;
-  try {
-    openvdb::io::File file(path);
-    file.open();
-    openvdb::GridPtrVecPtr grids = file.getGrids();
-    file.close();
-    for (const openvdb::GridBase::Ptr& base : *grids) {
-      VdbGridSummary s;
-      s.name = base->getName();
-      s.type = base->type();
-      s.grid_class = openvdb::GridBase::gridClassToString(base->getGridClass());
-      const openvdb::Vec3d vs = base->voxelSize();
-      s.voxel_size = {vs[0], vs[1], vs[2]};
-      const openvdb::Vec3d c0 = base->indexToWorld(openvdb::Vec3d(0, 0, 0));
-      s.first_voxel_centre = {c0[0], c0[1], c0[2]};
-      s.active_voxels = base->activeVoxelCount();
-      const openvdb::CoordBBox bb = base->evalActiveVoxelBoundingBox();
-      s.index_min = {bb.min()[0], bb.min()[1], bb.min()[2]};
-      s.index_max = {bb.max()[0], bb.max()[1], bb.max()[2]};
-      if (auto fg = openvdb::gridPtrCast<openvdb::FloatGrid>(base)) {
-        double lo = std::numeric_limits<double>::infinity(), hi = -lo, sum = 0;
-        for (auto it = fg->cbeginValueOn(); it; ++it) {
-          if (it.isVoxelValue()) {
-            const double v = *it;
-            lo = std::min(lo, v);
-            hi = std::max(hi, v);
-            sum += v;
-          } else {  // an active tile: its value for all its voxels
-            const double v = *it;
-            lo = std::min(lo, v);
-            hi = std::max(hi, v);
-            sum += v * double(it.getVoxelCount());
-          }
-        }
-        if (s.active_voxels) {
-          s.min = lo;
-          s.max = hi;
-          s.mean = sum / double(s.active_voxels);
-        }
-      }
-      out.push_back(s);
-    }
-  } catch (const openvdb::Exception& e) {
-    throw std::runtime_error(path + ": not a readable VDB file: " + e.what());
-  }
-  return out;
-}
+std::vector<VdbGridSummary> read_vdb_summary(const std::string& path) { return vdb_backend().read_summary(path); }
 
 npr::Volume read_vdb_dense(const std::string& path, const std::string& grid_name, int nx, int ny, int nz) {
-  init_vdb();
-  try {
-    openvdb::io::File file(path);
-    file.open();
-    openvdb::GridBase::Ptr base = file.readGrid(grid_name);
-    file.close();
-    auto g = openvdb::gridPtrCast<openvdb::FloatGrid>(base);
-    if (!g) throw std::runtime_error(path + ": grid '" + grid_name + "' is not a float grid");
-    npr::Df3Format f;
-    f.kind = npr::Df3Kind::Extended;
-    f.type = npr::SampleType::Float32;
-    npr::Volume v(nx, ny, nz, f);
-    auto acc = g->getConstAccessor();
-    for (int k = 0; k < nz; ++k)
-      for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i) v.setFloat(v.index(i, j, k), acc.getValue(openvdb::Coord(i, j, k)));
-    return v;
-  } catch (const openvdb::Exception& e) {
-    throw std::runtime_error(path + ": cannot read grid '" + grid_name + "': " + e.what());
-  }
+  return vdb_backend().read_dense(path, grid_name, nx, ny, nz);
 }
 
 }  // namespace hfvox::volume

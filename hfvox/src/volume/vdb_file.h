@@ -1,4 +1,5 @@
-// OpenVDB output and inspection. A volume becomes a FloatGrid named "density" (class fog
+// OpenVDB output and inspection (the code that links OpenVDB is a module loaded on first use:
+// volume/vdb_backend.h). A volume becomes a FloatGrid named "density" (class fog
 // volume, background 0, only non-zero voxels active), whose transform puts voxel (i, j, k)'s
 // centre at the sample's model-space position x0 + (i + 1/2) (x1 - x0) / N, so the grid opens
 // in Blender or Houdini where it was modelled.
@@ -16,6 +17,8 @@
 #include "volume/voxel_sink.h"
 
 namespace hfvox::volume {
+
+class VdbTreeBuilder;
 
 // The samples of a voxel-centred grid built straight into a sparse OpenVDB tree: memory follows
 // the occupied 8³ leaf nodes, not the resolution. Each aligned 8³ region of samples becomes
@@ -42,8 +45,7 @@ class VdbGridSink final : public VoxelSink {
   std::size_t leaf_nodes() const;  // after finish()
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<VdbTreeBuilder> tree_;  // in the OpenVDB module (volume/vdb_backend.h)
 };
 
 // Writes `volume` (any sample type; its densities are stored) as a VDB file, atomically.

@@ -60,6 +60,7 @@ volume_refused(AStackPatternMatchingNothing "nothing[*].bmp: no slice images mat
 volume_refused(AStackOutputThatIsAnInput "model.hf: refusing to overwrite the input model.hf"
   stack model.hf -o model.hf)
 
+volume_cli_test(StartsWithoutLoadingOpenVdbOrOpenImageIo loads_only_what_it_needs.sh)
 volume_cli_test(EveryFormatReadsBackWithItsHeader formats.sh)
 volume_cli_test(StockPovrayReadsAStockDf3AsTheModelsValues stock_povray.sh)
 volume_cli_test(TheIncludePutsTheVolumeWhereItWasModelled include_mapping.sh)
