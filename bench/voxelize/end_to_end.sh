@@ -46,8 +46,8 @@ wall() {
   printf '%s\n' "${times[@]}" | sort -g | head -n 1
 }
 
-echo "| model | culled | interval bounds | point evaluations | adaptive, 1 thread | --dense, 1 thread | dense / adaptive | adaptive, 2 threads | 1 thread / 2 threads |"
-echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+echo "| model | culled | interval bounds | point evaluations | adaptive, 1 thread | --dense, 1 thread | dense / adaptive | adaptive, 2 threads | 1 thread / 2 threads | start-up (subtracted) |"
+echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
 for model in "$here"/models/*.hf; do
   name=$(basename "$model" .hf)
   read -r -a extra <<<"$(settings "$name")"
@@ -61,7 +61,7 @@ for model in "$here"/models/*.hf; do
   evaluated=$(awk -v r="$res" -v c="${culled%\%}" 'BEGIN {printf "%.0f", r * r * r * (100 - c) / 100}')
   awk -v n="$name" -v c="$culled" -v b="$bounds" -v e="$evaluated" -v s="$start" -v a1="$a1" -v d1="$d1" -v a2="$a2" 'BEGIN {
     A1 = a1 - s; D1 = d1 - s; A2 = a2 - s; if (A1 < 0.001) A1 = 0.001; if (A2 < 0.001) A2 = 0.001
-    printf "| %s | %s | %s | %s | %.3f s | %.3f s | %.1f× | %.3f s | %.2f× |\n", n, c, b, e, A1, D1, D1 / A1, A2, A1 / A2 }'
+    printf "| %s | %s | %s | %s | %.3f s | %.3f s | %.1f× | %.3f s | %.2f× | %.3f s |\n", n, c, b, e, A1, D1, D1 / A1, A2, A1 / A2, s }'
 done
 echo
 echo "(start-up, the same command at --res 1, subtracted from every time; res ${res}³, df3-float, fastest of ${repeat}; boxes and ranges: settings() in this script)"
