@@ -233,5 +233,39 @@ TEST(InclusionFunctions, EveryPointsValueLiesInItsBoxsInterval) {
   }
 }
 
+// A zero of either sign is one real number, but the signed-distance blends choose their branch
+// by 1/tan(alpha): a bound computed with alpha = -0 must hold the value at alpha = +0, and the
+// other way round (the interval fuzzer found a box whose angle came out as -0 where the
+// point's was +0, and the blend's root was missing from the bound).
+TEST(InclusionFunctions, TheSignedDistanceBlendsHoldForAZeroAngleOfEitherSign) {
+  struct Case {
+    const char* name;
+    double f1, f2;  // in the quadrant of the angular blend
+  };
+  for (const Case& c : {Case{"hfdint", -100.0, -0.999999}, Case{"hfdsub", -100.0, 0.999999},
+                        Case{"hfduni", 100.0, 0.999999}}) {
+    const Function* f = nullptr;
+    for (const Function& g : all_functions())
+      if (std::string(g.name) == c.name) f = &g;
+    ASSERT_NE(f, nullptr) << c.name;
+    for (double box_alpha : {0.0, -0.0})
+      for (double point_alpha : {0.0, -0.0}) {
+        std::vector<std::vector<Interval>> box = {
+            {Interval::point(c.f1)}, {Interval::point(c.f2)}, {Interval::point(1e-20)}, {Interval::point(box_alpha)}};
+        std::vector<IntervalRef> refs;
+        for (auto& a : box) refs.push_back({a.data(), 1});
+        IntervalContext ictx(&noise());
+        const Interval r = f->interval(refs.data(), 4, ictx);
+        std::vector<std::vector<double>> point = {{c.f1}, {c.f2}, {1e-20}, {point_alpha}};
+        std::vector<ArrayRef> args;
+        for (auto& a : point) args.push_back({a.data(), 1});
+        CallContext ctx(&noise());
+        const double v = f->fn(args.data(), 4, ctx);
+        EXPECT_TRUE(holds(r, v)) << c.name << ": value " << v << " at alpha " << point_alpha << " outside "
+                                 << show(r) << " for alpha " << box_alpha;
+      }
+  }
+}
+
 }  // namespace
 }  // namespace hfvox::lib

@@ -74,15 +74,18 @@ void angular(const Interval& xt, const Interval& yt, const Interval& alpha, bool
   const double t = std::tan(alpha.lo);
   const double g = 1.0 / t, g2 = t;
   if (!std::isfinite(t) || !std::isfinite(g)) r->out.add(0.0);  // comparisons with NaN fall through
+  // A zero angle makes 1/t +inf or -inf by the zero's sign, and a bound's zero may carry the
+  // other sign than the point's (-0 from a lower bound, +0 at the point): then either branch.
+  const Interval g_bound = t == 0.0 ? Interval::whole() : Interval::point(g);
   const Interval gt = interval::divide(xt, yt);
   Chain chain;
-  if (possible(chain.take(both(less(gt, Interval::point(g)), greater(gt, Interval::point(g2)))))) {
+  if (possible(chain.take(both(less(gt, g_bound), greater(gt, Interval::point(g2)))))) {
     const double aa = union_op ? t * t + 2.0 * t - 1.0 : 1.0 - t * t - 2.0 * t;
     const Interval b = union_op ? times(-2.0 * t, xt + yt) : times(2.0 * t, xt + yt);
     const Interval c = union_op ? sqr(xt) + sqr(yt) : -sqr(xt) - sqr(yt);
     r->add_root(b, sqr(b) - times(4.0 * aa, c), -1.0, 2.0 * aa, kZeroI, true);
   }
-  if (possible(chain.take(greater_equal(gt, Interval::point(g))))) r->out.add(xt);
+  if (possible(chain.take(greater_equal(gt, g_bound)))) r->out.add(xt);
   if (possible(chain.take(less_equal(gt, Interval::point(g2))))) r->out.add(yt);
 }
 
