@@ -131,8 +131,7 @@ void OpenVdbTree::store(int worker, const SampleBlock& b, const double* d) {
   const SampleBlock r = region_of(b.lo[0], b.lo[1], b.lo[2], grid.res);
   if (r.lo != b.lo || r.hi != b.hi) throw std::logic_error("VdbGridSink::store: a block that is not one 8³ region");
   const int nx = b.size(0), ny = b.size(1);
-  put_region(*trees[worker], r,
-                    [&](int i, int j, int k) { return float(d[(std::size_t(k) * ny + j) * nx + i]); });
+  put_region(*trees[worker], r, [&](int i, int j, int k) { return float(d[(std::size_t(k) * ny + j) * nx + i]); });
 }
 
 void OpenVdbTree::finish() {
