@@ -30,24 +30,26 @@ target_include_directories(hfvox_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hfvox_core PUBLIC Threads::Threads npr ${CMAKE_DL_LIBS} PRIVATE hfnpr::sleef)
+# A module that hfvox_core loads on first use (src/volume/module_loader.h), built into bin/ beside
+# the executable; DEFINE names the macro that gives the loader the build tree's copy.
+function(hfvox_module target define)
+  cmake_parse_arguments(M "" "" "SOURCES;LIBS" ${ARGN})
+  add_library(${target} MODULE ${M_SOURCES})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(${target} PRIVATE npr ${M_LIBS})
+  set_target_properties(${target} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  target_compile_definitions(hfvox_core PRIVATE ${define}="$<TARGET_FILE:${target}>")
+  add_dependencies(hfvox_core ${target})
+endfunction()
 # Slice images go through OpenImageIO, whose ~260 shared libraries take longer to load than a
-# 200^3 voxelize: they live in a module that hfvox loads only for `slice` and `stack`
-# (src/volume/slice_image_io.h).
-add_library(hfvox_images MODULE src/volume/images/slice_image_io.cpp src/volume/atomic_output.cpp)
-target_include_directories(hfvox_images PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(hfvox_images PRIVATE npr OpenImageIO::OpenImageIO)
-set_target_properties(hfvox_images PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-target_compile_definitions(hfvox_core PRIVATE HFVOX_IMAGES_MODULE_PATH="$<TARGET_FILE:hfvox_images>")
-add_dependencies(hfvox_core hfvox_images)
+# 200^3 voxelize: hfvox loads them only for `slice` and `stack` (src/volume/slice_image_io.h).
+hfvox_module(hfvox_images HFVOX_IMAGES_MODULE_PATH
+  SOURCES src/volume/images/slice_image_io.cpp src/volume/atomic_output.cpp LIBS OpenImageIO::OpenImageIO)
 # OpenVDB alike: linking libopenvdb costs every process about 70 ms of symbol relocation at start,
 # more than a 200^3 voxelize of the steam; only the commands that read or write VDB files load
-# this module (src/volume/vdb_backend.h).
-add_library(hfvox_vdb MODULE src/volume/vdb/openvdb_io.cpp src/volume/atomic_output.cpp)
-target_include_directories(hfvox_vdb PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(hfvox_vdb PRIVATE npr OpenVDB::openvdb)
-set_target_properties(hfvox_vdb PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-target_compile_definitions(hfvox_core PRIVATE HFVOX_VDB_MODULE_PATH="$<TARGET_FILE:hfvox_vdb>")
-add_dependencies(hfvox_core hfvox_vdb)
+# it (src/volume/vdb_backend.h).
+hfvox_module(hfvox_vdb HFVOX_VDB_MODULE_PATH
+  SOURCES src/volume/vdb/openvdb_io.cpp src/volume/atomic_output.cpp LIBS OpenVDB::openvdb)
 target_compile_options(hfvox_core PRIVATE -Wall -Wextra)
 
 file(GLOB HFVOX_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

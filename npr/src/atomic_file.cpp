@@ -139,18 +139,21 @@ void AtomicFile::write(const void* data, std::size_t size) {
       continue;
     }
     writeAll(p + pending, i - pending);
-    if (::lseek(fd_, off_t(j - i), SEEK_CUR) < 0) fail(path_, "write failed", errno);
-    holeAtEnd_ = true;
+    skipAsHole(j - i);
     pending = i = j;
   }
   writeAll(p + pending, size - pending);
   startWriteback(size);
 }
 
+void AtomicFile::skipAsHole(std::size_t size) {
+  if (::lseek(fd_, off_t(size), SEEK_CUR) < 0) fail(path_, "write failed", errno);
+  holeAtEnd_ = true;
+}
+
 void AtomicFile::writeZeros(std::size_t size) {
   if (size >= kMinHole) {
-    if (::lseek(fd_, off_t(size), SEEK_CUR) < 0) fail(path_, "write failed", errno);
-    holeAtEnd_ = true;
+    skipAsHole(size);
   } else {
     static const char zeros[kMinHole] = {};
     writeAll(zeros, size);

@@ -62,6 +62,9 @@ void checkFloats(const Volume& v, std::size_t first, std::size_t end, const std:
                  std::to_string(n / (nx * ny)) + ")");
 }
 
+// What follows sample i in a text DF3: a space, or a line break after each x row.
+char textSeparatorAfter(std::size_t i, std::size_t nx) { return (i + 1) % nx == 0 ? '\n' : ' '; }
+
 // The file's bytes go out in pieces of at most this many bytes (no second copy of the volume).
 constexpr std::size_t kChunkBytes = std::size_t(4) << 20;
 
@@ -120,7 +123,7 @@ void emitSamples(const Volume& v, std::size_t first, std::size_t end, const Df3C
                                          ? std::to_chars(num, num + sizeof num, v.samplesFloat()[i])
                                          : std::to_chars(num, num + sizeof num, v.raw(i));
       buf.insert(buf.end(), num, r.ptr);
-      buf.push_back((i + 1) % nx == 0 ? '\n' : ' ');
+      buf.push_back(textSeparatorAfter(i, nx));
     }
     if (buf.size() >= kChunkBytes) {
       emit(buf.data(), buf.size());
@@ -192,7 +195,8 @@ void Df3Writer::skipZeros(std::size_t end) {
       const std::size_t nx = std::size_t(w.volume.nx());
       std::string text;
       for (std::size_t i = w.written; i < end; ++i) {
-        text += (i + 1) % nx == 0 ? "0\n" : "0 ";
+        text += '0';
+        text += textSeparatorAfter(i, nx);
         if (text.size() >= kChunkBytes) {
           w.file.write(text.data(), text.size());
           text.clear();

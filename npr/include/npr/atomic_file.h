@@ -42,6 +42,7 @@ class AtomicFile {
 
  private:
   void writeAll(const char* p, std::size_t size);
+  void skipAsHole(std::size_t size);  // moves the offset on: zeros that take no disk
   void startWriteback(std::size_t size);
 
   std::string path_, dir_, namedTemp_, writePath_;
