@@ -133,11 +133,10 @@ void searchCells(Cells& cells, const Ray& ray, double ta, double tb, double segL
   // `maxTol` (threshold_crossings.h, as the DF3 finder does).
   const double window = wantMax ? 0.0 : std::max(0.0, opt.maxWindow);
   const double slack = std::max(0.0, opt.maxTolerance), maxTol = std::max(slack, 1e-12);
-  auto meetsWindow = [&](double lo, double hi) {  // does (lo, hi] meet a window?
-    for (int k = 0; k < count && window > 0; ++k)
-      if (hi >= T[k] - window && lo < T[k] + window) return true;
-    return false;
-  };
+  // Does (runningMax, hi] meet a window? Only the lowest window that ends above the running
+  // maximum, `nextWindow` (kept by noteValue), can: the thresholds increase.
+  int nextWindow = 0;
+  auto windowReached = [&](double hi) { return window > 0 && nextWindow < count && hi >= T[nextWindow] - window; };
   const CellPolynomial& cp = cells.polynomial();
   const Interpolation mode = cp.mode();
   const std::vector<BoundLevel>& levels = cells.levels();
@@ -180,10 +179,12 @@ void searchCells(Cells& cells, const Ray& ray, double ta, double tb, double segL
     fixedStart[a] = false;
   }
   double runningMax = 0, runningMaxAt = std::numeric_limits<double>::quiet_NaN();
+  while (nextWindow < count && runningMax >= T[nextWindow] + window) ++nextWindow;
   auto noteValue = [&](double value, double t) {
     if (value > runningMax) {
       runningMax = value;
       runningMaxAt = t;
+      while (nextWindow < count && runningMax >= T[nextWindow] + window) ++nextWindow;
     }
   };
   // Nearest is piecewise constant: the pieces are the open cell intervals along the ray, and
@@ -205,13 +206,48 @@ void searchCells(Cells& cells, const Ray& ray, double ta, double tb, double segL
   reachAtPoint(ta);
   auto skippable = [&](double bound) {
     if (r.level < count && bound >= T[r.level] - reachTol) return false;
-    if (window > 0) return !(bound > runningMax + slack && meetsWindow(runningMax, bound));
+    if (window > 0) return !(bound > runningMax + slack && windowReached(bound));
     if (r.level < count) return !wantMax || bound <= runningMax + slack;
     return bound <= runningMax + slack;  // only searching for the maximum now
   };
   // Nothing left to find: every level reached and the maximum above the last window.
   auto done = [&]() {
     return r.level == count && !wantMax && (window == 0 || runningMax >= T[count - 1] + window);
+  };
+
+  // The cell [t0c, t1c] of the ray, whose density along it is `poly`: its maximum where it may
+  // raise the running maximum within a window, and the first reach of each pending level.
+  auto searchPolynomial = [&](const Bernstein& poly, double t0c, double t1c) {
+    noteValue(poly.first(), t0c);
+    noteValue(poly.last(), t1c);
+    if (poly.maxCoefficient() > runningMax + slack && (wantMax || windowReached(poly.maxCoefficient()))) {
+      double sMax = 0;
+      const double vMax = maxValue(poly, maxTol, &sMax);
+      noteValue(vMax, t0c + sMax * (t1c - t0c));
+    }
+
+    // the first reach of each pending level
+    const double len = t1c - t0c;
+    Bernstein cur = poly;
+    double sStart = 0;
+    while (r.level < count) {
+      const double level = T[r.level] - reachTol;
+      if (cur.maxCoefficient() < level) break;
+      const double span = len * (1.0 - sStart);
+      const double bracketW = span > 0 ? tolT / span : 1.0;
+      const double tangentW = std::min(bracketW, 0x1p-40);
+      const double s = firstReach(cur, level, bracketW, tangentW);
+      if (s < 0) break;
+      const double sAbs = sStart + (1.0 - sStart) * s;
+      r.firstCrossing[std::size_t(r.level++)] = t0c + sAbs * len;
+      noteValue(cur.eval(s), t0c + sAbs * len);
+      if (s > 0) {
+        Bernstein left, right;
+        cur.split(s, left, right);
+        cur = right;
+        sStart = sAbs;
+      }
+    }
   };
 
   const int topLevel = int(levels.size());
@@ -272,37 +308,7 @@ void searchCells(Cells& cells, const Ray& ray, double ta, double tb, double segL
           f1[a] = exiting[a] ? (step[a] > 0 ? 1.0 : 0.0)
                              : (step[a] == 0 ? f0[a] : std::clamp(un - double(c[a]), 0.0, 1.0));
         }
-        const Bernstein poly = cp.alongRay(S, f0, f1);
-        noteValue(poly.first(), tc);
-        noteValue(poly.last(), tn);
-        if (poly.maxCoefficient() > runningMax + slack && (wantMax || meetsWindow(runningMax, poly.maxCoefficient()))) {
-          double sMax = 0;
-          const double vMax = maxValue(poly, maxTol, &sMax);
-          noteValue(vMax, tc + sMax * (tn - tc));
-        }
-
-        // ---- first reach of each pending level inside this cell ----
-        const double len = tn - tc;
-        Bernstein cur = poly;
-        double sStart = 0;
-        while (r.level < count) {
-          const double level = T[r.level] - reachTol;
-          if (cur.maxCoefficient() < level) break;
-          const double span = len * (1.0 - sStart);
-          const double bracketW = span > 0 ? tolT / span : 1.0;
-          const double tangentW = std::min(bracketW, 0x1p-40);
-          const double s = firstReach(cur, level, bracketW, tangentW);
-          if (s < 0) break;
-          const double sAbs = sStart + (1.0 - sStart) * s;
-          r.firstCrossing[std::size_t(r.level++)] = tc + sAbs * len;
-          noteValue(cur.eval(s), tc + sAbs * len);
-          if (s > 0) {
-            Bernstein left, right;
-            cur.split(s, left, right);
-            cur = right;
-            sStart = sAbs;
-          }
-        }
+        searchPolynomial(cp.alongRay(S, f0, f1), tc, tn);
         if (done()) break;
       }
     }

@@ -126,6 +126,7 @@ std::string MediaStyle::finalize() {
   thresholdLevelOf = threshold ? levelsOf(threshold->entries) : std::vector<int>(thresholds.size() + 1, 0);
   strokeLevelOf = strokes ? levelsOf(strokes->entries) : std::vector<int>(thresholds.size() + 1, 0);
   crossing = threshold ? threshold->crossing : CrossingOptions{};
+  smoothGapWindow = narrowestGapQuarter();
   crossing.maxWindow = std::max(crossing.maxWindow, blendWindow());
   if (blendsLevels()) crossing.maxTolerance = kBlendMaxTolerance;
   static std::atomic<long> parsed{0};

@@ -97,7 +97,7 @@ std::string checkThresholdLevels(const ThresholdStyle& style) {
   return e;
 }
 
-double MediaStyle::smoothWindow() const {
+double MediaStyle::narrowestGapQuarter() const {
   if (!threshold || threshold->edges != EdgeMode::Smooth || threshold->entries.empty()) return 0;
   double gap = threshold->entries[0].threshold;
   for (std::size_t k = 1; k < threshold->entries.size(); ++k)
@@ -105,9 +105,19 @@ double MediaStyle::smoothWindow() const {
   return gap > 0 ? 0.25 * gap : 0;
 }
 
-double MediaStyle::blendWindow() const {
+double MediaStyle::smoothWindow(double spreadBound) const {
+  return spreadBound < smoothGapWindow ? spreadBound : smoothGapWindow;
+}
+
+double MediaStyle::blendWindow(double spreadBound) const {
   if (!blendsLevels()) return 0;
-  return 0.5 * threshold->gradual + smoothWindow();
+  return 0.5 * threshold->gradual + smoothWindow(spreadBound);
+}
+
+CrossingOptions MediaStyle::blendCrossing(double spreadBound) const {
+  CrossingOptions o = crossing;
+  if (blendsLevels()) o.maxWindow = std::max(threshold->crossing.maxWindow, blendWindow(spreadBound));
+  return o;
 }
 
 std::string MediaStyle::chooseAutoThresholds(const std::vector<double>& chosen) {

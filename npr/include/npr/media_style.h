@@ -7,6 +7,7 @@
 #ifndef NPR_MEDIA_STYLE_H
 #define NPR_MEDIA_STYLE_H
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -99,6 +100,8 @@ struct StrokeMediaStyle {
 // an 8-bit step for the borders measured (the cone's error was the same as with 1e-6), and
 // lets the search skip more blocks.
 constexpr double kBlendMaxTolerance = 1e-4;
+// A pixel spread with no known bound (MediaStyle::smoothWindow).
+constexpr double kUnboundedSpread = std::numeric_limits<double>::infinity();
 
 struct MediaStyle {
   std::optional<ThresholdStyle> threshold;
@@ -112,6 +115,7 @@ struct MediaStyle {
   std::vector<int> thresholdLevelOf;    // merged level m (1-based, index m) -> npr_threshold level
   std::vector<int> strokeLevelOf;       // merged level m -> npr_strokes level
   CrossingOptions crossing;             // the threshold block's, else exact
+  double smoothGapWindow = 0;           // smooth edges: narrowestGapQuarter(), else 0
   // Order of finalize() calls in this process: the frame pass draws styles in parse order, so
   // overlapping strokes of two media stack the same way in every run.
   long sequence = 0;
@@ -123,13 +127,18 @@ struct MediaStyle {
 
   // npr_threshold's smooth edges and gradual levels (media_style_levels.cpp): the colours
   // blend levels, from each ray's maximum density, which the search finds exactly within
-  // blendWindow() of a threshold (CrossingOptions::maxWindow): half the gradual width, plus
-  // for smooth edges smoothWindow(), a quarter of the narrowest gap between thresholds (from 0
-  // to the first included), within which most pixels' own spread stays (steeper ones refine
-  // their maximum near the highest density found).
+  // blendWindow() of a threshold (CrossingOptions::maxWindow, as blendCrossing() sets it): half
+  // the gradual width, plus for smooth edges smoothWindow(), the smaller of
+  //   - the widest spread the ray's pixels can have (`spreadBound`, density_lipschitz.h): a
+  //     maximum outside every window then gives each level a share of 0 or 1 (level_blend.h);
+  //   - a quarter of the narrowest gap between thresholds (from 0 to the first included),
+  //     within which most pixels' own spread stays (steeper ones refine their maximum near the
+  //     highest density found).
   bool blendsLevels() const { return threshold && (threshold->edges == EdgeMode::Smooth || threshold->gradual > 0); }
-  double blendWindow() const;
-  double smoothWindow() const;
+  double blendWindow(double spreadBound = kUnboundedSpread) const;
+  double smoothWindow(double spreadBound = kUnboundedSpread) const;
+  double narrowestGapQuarter() const;
+  CrossingOptions blendCrossing(double spreadBound = kUnboundedSpread) const;
   // An `auto` block whose thresholds are still to be chosen.
   bool autoPending() const { return threshold && threshold->automatic && !threshold->automatic->chosen; }
   // Gives an `auto` block its thresholds: entries coloured along its colours, then finalize()

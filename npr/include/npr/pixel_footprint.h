@@ -4,6 +4,7 @@
 #ifndef NPR_PIXEL_FOOTPRINT_H
 #define NPR_PIXEL_FOOTPRINT_H
 
+#include <array>
 #include <optional>
 
 #include "npr/vec3.h"
@@ -25,6 +26,10 @@ struct PixelOffsets {
 // for any other ray (reflected, refracted: which pixel it belongs to is not known here) and
 // for degenerate footprints.
 std::optional<PixelOffsets> offsetsAt(const PixelFootprint& footprint, const Ray& ray, const Vec3& p);
+
+// offsetsAt of the points at t0 and t1 of `ray`, with one check of the ray.
+std::optional<std::array<PixelOffsets, 2>> offsetsAtEnds(const PixelFootprint& footprint, const Ray& ray, double t0,
+                                                          double t1);
 
 }  // namespace npr
 

@@ -55,6 +55,22 @@ TEST(PixelFootprint, TheCameraRayContinuedThroughASurfaceKeepsItsFootprint) {
   EXPECT_NEAR(o->below.y, direct->below.y, 1e-12);
 }
 
+TEST(PixelFootprint, TheOffsetsAtTheEndsOfASegmentAreThoseAtItsTwoPoints) {
+  const PixelFootprint f = pinhole(0.2, 0.1);
+  const Ray continued{f.centre.at(2.0), f.centre.direction};
+  const auto ends = offsetsAtEnds(f, continued, 0.5, 4.0);
+  ASSERT_TRUE(ends);
+  for (int e = 0; e < 2; ++e) {
+    const auto o = offsetsAt(f, continued, continued.at(e == 0 ? 0.5 : 4.0));
+    ASSERT_TRUE(o);
+    EXPECT_EQ((*ends)[e].right.x, o->right.x);
+    EXPECT_EQ((*ends)[e].right.y, o->right.y);
+    EXPECT_EQ((*ends)[e].below.y, o->below.y);
+  }
+  const Ray bent{f.centre.at(3.0), unit({0.1, 0, 1})};
+  EXPECT_FALSE(offsetsAtEnds(f, bent, 0.0, 1.0));
+}
+
 TEST(PixelFootprint, AReflectedOrRefractedRayHasNoFootprint) {
   const PixelFootprint f = pinhole(0, 0);
   const Ray bent{f.centre.at(3.0), unit({0.1, 0, 1})};

@@ -53,6 +53,25 @@ TEST(ThresholdLevelsStyle, SmoothEdgesSearchTheMaximumExactlyNearThresholds) {
   EXPECT_DOUBLE_EQ(m.crossing.maxWindow, 0.02 + 0.25 * (0.6 - 0.5));
 }
 
+TEST(ThresholdLevelsStyle, ABoundedSpreadNarrowsTheSmoothEdgesWindowToItself) {
+  MediaStyle m;
+  m.threshold = levels({0.2, 0.5, 0.6});
+  m.threshold->edges = EdgeMode::Smooth;
+  ASSERT_EQ(m.finalize(), "");
+  EXPECT_DOUBLE_EQ(m.smoothWindow(), 0.025) << "no bound: a quarter of the narrowest gap";
+  EXPECT_DOUBLE_EQ(m.smoothWindow(0.01), 0.01);
+  EXPECT_DOUBLE_EQ(m.smoothWindow(0.5), 0.025) << "never wider than without a bound";
+  EXPECT_DOUBLE_EQ(m.blendCrossing(0.01).maxWindow, 0.01);
+  EXPECT_DOUBLE_EQ(m.blendCrossing(0.01).maxTolerance, m.crossing.maxTolerance);
+  m.threshold->gradual = 0.04;
+  ASSERT_EQ(m.finalize(), "");
+  EXPECT_DOUBLE_EQ(m.blendCrossing(0.01).maxWindow, 0.02 + 0.01) << "half the ramp is kept whole";
+  m.threshold->edges = EdgeMode::Hard;
+  ASSERT_EQ(m.finalize(), "");
+  EXPECT_EQ(m.smoothWindow(0.01), 0.0);
+  EXPECT_DOUBLE_EQ(m.blendCrossing(0.01).maxWindow, 0.02);
+}
+
 TEST(ThresholdLevelsStyle, AGradualBelowZeroIsRefusedNamingItsValue) {
   ThresholdStyle t = levels({0.2, 0.5});
   t.gradual = -0.1;

@@ -22,6 +22,7 @@
 #include "backend/pattern/warps.h"
 
 #include "npr/density_gradient.h"
+#include "npr/density_lipschitz.h"
 #include "npr/frame_record.h"
 #include "npr/interval_crossings.h"
 #include "npr/level_blend.h"
@@ -66,6 +67,13 @@ class NprMediaBinding
 					             npr::interpolationFromPovray(density->Vals.Density_File->Interpolation)));
 					gradient.reset(new npr::VolumeGradient(volume, finder->interpolation()));
 					warps = density->Warps;
+					// smooth edges: how far apart two pixels' densities can be (one pass over the samples)
+					if(media.Npr_Style && media.Npr_Style->threshold && media.Npr_Style->threshold->edges == npr::EdgeMode::Smooth)
+					{
+						lipschitz = npr::lipschitzBound(*volume, finder->interpolation());
+						for(int a = 0; a < 3; a++)
+							cubeAxes[a] = CubeVector(npr::Vec3{a == 0 ? 1.0 : 0.0, a == 1 ? 1.0 : 0.0, a == 2 ? 1.0 : 0.0});
+					}
 					for(const WARP *w = warps; w != NULL; w = w->Next_Warp)
 						if(w->Warp_Type == TRANSFORM_WARP)
 							transformsLastFirst.insert(transformsLastFirst.begin(), &(reinterpret_cast<const TRANS *>(w)->Trans));
@@ -90,9 +98,31 @@ class NprMediaBinding
 				             hyperfun ? "hyperfun function, interval root isolation" : "general density, sampling with refinement");
 		}
 
-		npr::CrossingResult Find(const npr::MediaStyle& style, const Ray& ray, DBL depth, TraceThreadData *td) const
+		npr::CrossingResult Find(const npr::MediaStyle& style, const Ray& ray, DBL depth, const npr::CrossingOptions& options,
+		                         TraceThreadData *td) const
 		{
-			return FindLevels(ray, 0.0, depth, &style.thresholds[0], (int)style.thresholds.size(), style.crossing, td);
+			return FindLevels(ray, 0.0, depth, &style.thresholds[0], (int)style.thresholds.size(), options, td);
+		}
+
+		// The largest spread of the density between a pixel and its neighbours (npr/level_blend.h)
+		// anywhere on the ray's segment [0, depth], from the density file's Lipschitz bound
+		// (npr/density_lipschitz.h) and the neighbours' offsets in the file's unit cube; infinite
+		// when unknown. The offsets are affine in the depth, so the bound, a sum of the absolute
+		// values of their components, is convex in it: its larger end bounds the whole segment.
+		double SpreadBound(const Ray& ray, DBL depth, TraceThreadData *td) const
+		{
+			const double unknown = npr::kUnboundedSpread;
+			if(!lipschitz || !td->Npr_FootprintValid || !std::isfinite(depth))
+				return unknown;
+			const npr::Ray r{npr::Vec3{ray.Origin[X], ray.Origin[Y], ray.Origin[Z]},
+			                 npr::Vec3{ray.Direction[X], ray.Direction[Y], ray.Direction[Z]}};
+			const std::optional<std::array<npr::PixelOffsets, 2> > ends = npr::offsetsAtEnds(td->Npr_Footprint, r, 0.0, depth);
+			if(!ends)
+				return unknown;
+			double bound = 0.0;
+			for(const npr::PixelOffsets& o : *ends)
+				bound = std::max(bound, npr::spreadBound(*lipschitz, CubeOffset(o.right), CubeOffset(o.below)));
+			return std::isfinite(bound) ? bound : unknown;
 		}
 
 		// The largest density within `voxels` voxels of depth t along the ray, from a few samples
@@ -148,12 +178,7 @@ class NprMediaBinding
 		double Density(const npr::Vec3& p, TraceThreadData *td) const
 		{
 			if(finder)
-			{
-				VECTOR q;
-				Make_Vector(q, p.x, p.y, p.z);
-				Npr_Warp(q, warps);
-				return finder->density(npr::Vec3{q[X], q[Y], q[Z]});
-			}
+				return finder->density(CubePoint(p));
 			return NprPigmentDensity(density, td)(p);
 		}
 
@@ -223,8 +248,35 @@ class NprMediaBinding
 		bool IsExact() const { return finder || vdbFinder; }
 
 	private:
-		// The ray in the file's unit cube (or a hyperfun model's space), through the density's
-		// transformations; the map is affine, so the ray parameter t is the same on both sides.
+		// A point of the scene in the file's unit cube (or a hyperfun model's space), through the
+		// density's transformations.
+		npr::Vec3 CubePoint(const npr::Vec3& p) const
+		{
+			VECTOR q;
+			Make_Vector(q, p.x, p.y, p.z);
+			Npr_Warp(q, warps);
+			return npr::Vec3{q[X], q[Y], q[Z]};
+		}
+
+		// The difference of two points in the file's unit cube, from theirs in the scene: the
+		// warps' linear parts, as a matrix (cubeAxes: the images of the scene's axes).
+		npr::Vec3 CubeOffset(const npr::Vec3& v) const
+		{
+			return v.x * cubeAxes[0] + v.y * cubeAxes[1] + v.z * cubeAxes[2];
+		}
+
+		npr::Vec3 CubeVector(const npr::Vec3& v) const
+		{
+			VECTOR q;
+			Make_Vector(q, v.x, v.y, v.z);
+			for(const WARP *warp = warps; warp != NULL; warp = warp->Next_Warp)
+				if(warp->Warp_Type == TRANSFORM_WARP)
+					MInvTransDirection(q, q, &(reinterpret_cast<const TRANS *>(warp)->Trans));
+			return npr::Vec3{q[X], q[Y], q[Z]};
+		}
+
+		// The ray in the same space; the map is affine, so the ray parameter t is the same on both
+		// sides.
 		npr::Ray CubeRay(const Ray& ray) const
 		{
 			npr::Ray r;
@@ -241,6 +293,8 @@ class NprMediaBinding
 		std::unique_ptr<npr::VolumeCrossingFinder> finder;
 		std::unique_ptr<npr::VdbCrossingFinder> vdbFinder;
 		std::unique_ptr<npr::VolumeGradient> gradient; // with the finder: its interpolant's gradient
+		std::optional<npr::Vec3> lipschitz;             // with the finder, for smooth edges (if bounded)
+		npr::Vec3 cubeAxes[3];                          // with lipschitz: CubeVector of x, y and z
 		std::shared_ptr<const hfvox::ModelDensityField> hyperfun; // a hyperfun pattern's model
 		npr::IntervalCrossingOptions hyperfunSearch;
 		const npr::DensityBoundGrid *hyperfunGrid = NULL;        // owned by the model
@@ -391,24 +445,30 @@ static bool Npr_PixelSlope(const NprMediaBinding& binding, const Ray& ray, const
 // npr_threshold's smooth edges and gradual levels (level_blend.h): the ray's colour mixes the
 // level colours over `colour` by the share of the pixel each covers, from the ray's maximum
 // density and, for smooth edges, its slope to the neighbouring pixels. The search found the
-// maximum exactly within the style's window of each threshold; where the slope spreads the
-// pixel wider than that and the maximum lies outside the window, the maximum is refined within
-// one and a half voxels of the highest density found (not searched again along the whole
-// ray: an estimate, for the steepest borders only). Rays that are not the camera ray continued keep a
-// hard border.
+// maximum exactly within `window` (CrossingOptions::maxWindow) of each threshold, of which
+// `smoothWindow` is the smooth edges' part, `spreadBound` or less:
+//   - with a bounded spread (spreadBound <= smoothWindow), a maximum outside every window gives
+//     each level a share of 0 or 1: the step, as with edges hard, without measuring the slope;
+//   - else, where the slope spreads the pixel wider than smoothWindow and the maximum lies
+//     outside the window, the maximum is refined within one and a half voxels of the highest
+//     density found (not searched again along the whole ray: an estimate, for the steepest
+//     borders only).
+// Rays that are not the camera ray continued keep a hard border.
 static void Npr_BlendLevels(const NprMediaBinding& binding, const npr::MediaStyle& style, const Ray& ray, DBL depth,
-                            npr::CrossingResult found, Colour& colour, TraceThreadData *td)
+                            npr::CrossingResult found, double window, double spreadBound, Colour& colour, TraceThreadData *td)
 {
 	const npr::ThresholdStyle& levels = *style.threshold;
+	const double smoothWindow = style.smoothWindow(spreadBound);
+	bool exact = false; // the maximum is within a window: found exactly
+	for(size_t k = 0; k < style.thresholds.size(); k++)
+		exact = exact || std::fabs(found.maxDensity - style.thresholds[k]) <= window;
+	const bool step = !exact && spreadBound <= smoothWindow;
 	npr::PixelSlope slope;
-	bool sloped = levels.edges == npr::EdgeMode::Smooth && Npr_PixelSlope(binding, ray, found, slope, td);
+	bool sloped = !step && levels.edges == npr::EdgeMode::Smooth && Npr_PixelSlope(binding, ray, found, slope, td);
 	if(sloped)
 	{
 		const double spread = 0.5 * (std::fabs(slope.dx) + std::fabs(slope.dy));
-		bool exact = false;
-		for(size_t k = 0; k < style.thresholds.size(); k++)
-			exact = exact || std::fabs(found.maxDensity - style.thresholds[k]) <= style.crossing.maxWindow;
-		if(spread > style.smoothWindow() && !exact)
+		if(spread > smoothWindow && !exact)
 		{
 			found = binding.MaxNear(ray, depth, 1.5, found);
 			sloped = Npr_PixelSlope(binding, ray, found, slope, td);
@@ -418,7 +478,7 @@ static void Npr_BlendLevels(const NprMediaBinding& binding, const npr::MediaStyl
 	behind.red = colour.red(); behind.green = colour.green(); behind.blue = colour.blue();
 	behind.filter = colour.filter(); behind.transmit = colour.transm();
 	npr::Rgbft out;
-	if(!sloped && levels.gradual == 0.0)
+	if(step || (!sloped && levels.gradual == 0.0))
 	{
 		const int level = style.thresholdLevel(found.level); // a step, as with edges hard
 		if(level == 0)
@@ -460,7 +520,11 @@ static void Npr_ComputeMedia(const MediaVector& medias, const Ray& ray, const In
 		const npr::MediaStyle& style = *media.Npr_Style;
 		if(style.thresholds.empty())
 			continue; // an auto block left without thresholds (the parser refuses that)
-		const npr::CrossingResult found = media.Npr_Binding->Find(style, ray, isect.Depth, td);
+		// Blended levels want the maximum exactly near each threshold, within the widest spread
+		// this ray's pixels can have.
+		const double spreadBound = style.blendsLevels() ? media.Npr_Binding->SpreadBound(ray, isect.Depth, td) : npr::kUnboundedSpread;
+		const npr::CrossingOptions options = style.blendCrossing(spreadBound);
+		const npr::CrossingResult found = media.Npr_Binding->Find(style, ray, isect.Depth, options, td);
 		// The centre ray of a pixel leaves its levels for the frame pass (strokes).
 		if(found.level > 0 && td->Npr_RecordPixel && td->Npr_Frame != NULL)
 			td->Npr_Frame->record(&style, td->Npr_PixelX, td->Npr_PixelY, found);
@@ -469,7 +533,7 @@ static void Npr_ComputeMedia(const MediaVector& medias, const Ray& ray, const In
 			Npr_RecordBackground(*td, style, colour);
 		const int level = style.threshold ? style.thresholdLevel(found.level) : 0;
 		if(style.blendsLevels())
-			Npr_BlendLevels(*media.Npr_Binding, style, ray, isect.Depth, found, colour, td);
+			Npr_BlendLevels(*media.Npr_Binding, style, ray, isect.Depth, found, options.maxWindow, spreadBound, colour, td);
 		else if(level > 0)
 		{
 			npr::Rgbft behind;
