@@ -2,9 +2,10 @@
 # Benchmark (issue 15): what npr_threshold's `edges smooth` costs against `edges hard` at the
 # same image size, and against +A supersampling (method 1, no jitter, every border pixel
 # supersampled R x R) reaching the same border error. Times are POV-Ray's own "Trace Time"
-# (2 threads, the best of REPEAT runs: the machine is shared); border errors are the mean
-# colour error on the pixels a border crosses, against the analytic pixel coverage of the cone's
-# level discs (tests/tools/cone_border_error, the scene tests/povray/scenes/cone_levels.pov).
+# (2 threads, the best of REPEAT runs: the machine is shared; hard and smooth runs alternate);
+# border errors are the mean colour error on the pixels a border crosses, against the analytic
+# pixel coverage of the cone's level discs (tests/tools/cone_border_error, the scene
+# tests/povray/scenes/cone_levels.pov).
 #
 #   smooth_edges_cost.sh POVRAY VOLUMES MAKE_VOLUME BORDER_ERROR [REPEAT] [OUT]
 #
@@ -22,32 +23,49 @@ cd "$work"
 "$make_volume" cone cone.df3 64 float
 
 trace_seconds() { sed -n 's/.*Trace Time:.*(\([0-9.]*\) seconds).*/\1/p' "$1" | tail -n 1; }
-# render NAME SCENE W H [options]: the best trace time of REPEAT runs (the image of the last)
+minimum() { awk -v a="$1" -v b="$2" 'BEGIN { print (a == "" || b < a) ? b : a }'; }
+# render_once NAME SCENE W H [options]: the trace time of one run (the image in NAME.png)
+render_once() {
+  local name=$1 scene=$2 w=$3 h=$4; shift 4
+  "$povray" +I"$scene" +O"$name.png" +W"$w" +H"$h" -D -P +WT2 +FN16 File_Gamma=1.0 +L"$volumes" "$@" \
+    >"$name.log" 2>&1 || { tail -n 20 "$name.log" >&2; exit 1; }
+  trace_seconds "$name.log"
+}
+# render NAME SCENE W H [options]: the best trace time of REPEAT runs
 render() {
-  local name=$1 scene=$2 w=$3 h=$4 best="" s; shift 4
-  for ((i = 0; i < repeat; i++)); do
-    "$povray" +I"$scene" +O"$name.png" +W"$w" +H"$h" -D -P +WT2 +FN16 File_Gamma=1.0 +L"$volumes" "$@" \
-      >"$name.log" 2>&1 || { tail -n 20 "$name.log" >&2; exit 1; }
-    s=$(trace_seconds "$name.log")
-    best=$(awk -v a="$best" -v b="$s" 'BEGIN { print (a == "" || b < a) ? b : a }')
-  done
+  local best="" i
+  for ((i = 0; i < repeat; i++)); do best=$(minimum "$best" "$(render_once "$@")"); done
   echo "$best"
+}
+# pair PREFIX SCENE W H HARD_OPTIONS SMOOTH_OPTIONS: "hard smooth", the best trace times of
+# REPEAT runs of each, alternating so that a slow spell of the machine slows both alike (images
+# PREFIXhard.png and PREFIXsmooth.png)
+pair() {
+  local prefix=$1 scene=$2 w=$3 h=$4 hard=$5 smooth=$6 bh="" bs="" i
+  for ((i = 0; i < repeat; i++)); do
+    # shellcheck disable=SC2086  # the option lists split into words
+    bh=$(minimum "$bh" "$(render_once "${prefix}hard" "$scene" "$w" "$h" $hard)")
+    # shellcheck disable=SC2086
+    bs=$(minimum "$bs" "$(render_once "${prefix}smooth" "$scene" "$w" "$h" $smooth)")
+  done
+  echo "$bh $bs"
 }
 
 cone=$here/tests/povray/scenes/cone_levels.pov
 echo "setting,rays_per_border_pixel,trace_s,border_pixels,mean_border_error,max_border_error" >smooth_edges.csv
-row() {  # NAME RAYS [options]: one cone row
-  local name=$1 rays=$2; shift 2
-  local t; t=$(render "$name" "$cone" 320 320 "$@")
-  read -r n mean max < <("$border_error" "$name.png" 0.2,0.5,0.8)
-  echo "$name,$rays,$t,$n,$mean,$max" >>smooth_edges.csv
+row() {  # NAME RAYS TRACE_S: one cone row (its image NAME.png)
+  read -r n mean max < <("$border_error" "$1.png" 0.2,0.5,0.8)
+  echo "$1,$2,$3,$n,$mean,$max" >>smooth_edges.csv
 }
-row hard 1 Declare=Cone_Edges=0
-row smooth 1 Declare=Cone_Edges=1
-for r in 2 3 4; do row "hard_aa_${r}x${r}" $((r * r)) Declare=Cone_Edges=0 +A0.0 +AM1 +R$r -J; done
+read -r cone_hard cone_smooth < <(pair "" "$cone" 320 320 Declare=Cone_Edges=0 Declare=Cone_Edges=1)
+row hard 1 "$cone_hard"
+row smooth 1 "$cone_smooth"
+for r in 2 3 4; do
+  t=$(render "hard_aa_${r}x${r}" "$cone" 320 320 Declare=Cone_Edges=0 +A0.0 +AM1 +R$r -J)
+  row "hard_aa_${r}x${r}" $((r * r)) "$t"
+done
 
-steam_hard=$(render steam_hard "$here/scenes/steam_threshold.pov" 640 480)
-steam_smooth=$(render steam_smooth "$here/scenes/steam_threshold.pov" 640 480 Declare=Steam_Edges_Smooth=1)
+read -r steam_hard steam_smooth < <(pair steam_ "$here/scenes/steam_threshold.pov" 640 480 "" Declare=Steam_Edges_Smooth=1)
 echo "steam_hard_640x480,1,$steam_hard,-,-,-" >>smooth_edges.csv
 echo "steam_smooth_640x480,1,$steam_smooth,-,-,-" >>smooth_edges.csv
 cp smooth_edges.csv "$outdir/smooth_edges.csv"
