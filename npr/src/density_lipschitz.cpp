@@ -3,45 +3,50 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <vector>
 
 #include "axis_grid.h"
 
 namespace npr {
-namespace {
-
-// max |s[sample(c, 1)] - s[sample(c, 0)]| along axis a over every cell c and every line.
-double largestStep(const Volume& v, const detail::AxisGrid& g, int a) {
-  const int n[3] = {v.nx(), v.ny(), v.nz()};
-  const std::size_t stride[3] = {1, std::size_t(n[0]), std::size_t(n[0]) * std::size_t(n[1])};
-  const int b = (a + 1) % 3, c = (a + 2) % 3;
-  const long first = g.periodic ? 0 : g.cmin, last = g.periodic ? g.n - 1 : g.cmax;
-  double largest = 0;
-  for (int k = 0; k < n[c]; ++k)
-    for (int j = 0; j < n[b]; ++j) {
-      const std::size_t line = std::size_t(j) * stride[b] + std::size_t(k) * stride[c];
-      for (long cell = first; cell <= last; ++cell) {
-        const double d0 = v.density(line + g.sample(cell, 0) * stride[a]);
-        const double d1 = v.density(line + g.sample(cell, 1) * stride[a]);
-        const double step = std::fabs(d1 - d0);
-        if (std::isnan(step)) return step;
-        largest = std::max(largest, step);
-      }
-    }
-  return largest;
-}
-
-}  // namespace
 
 std::optional<Vec3> lipschitzBound(const Volume& volume, Interpolation mode) {
   if (mode != Interpolation::Trilinear || volume.sampleCount() == 0) return std::nullopt;
+  const std::size_t nx = std::size_t(volume.nx()), ny = std::size_t(volume.ny()), nz = std::size_t(volume.nz());
+  // A trilinear cell c uses samples c and c + 1 along each axis (axis_grid.h): every pair of
+  // neighbours, and on a stock or cyclic axis also the last with the first (its last cell
+  // wraps); a clamped axis's end cells repeat one sample.
+  bool wraps[3];
   const int n[3] = {volume.nx(), volume.ny(), volume.nz()};
-  double L[3];
-  for (int a = 0; a < 3; ++a) {
-    const detail::AxisGrid g = detail::makeAxisGrid(volume.kind(), volume.cyclic(), mode, n[a]);
-    L[a] = double(g.n) * largestStep(volume, g, a);
-    if (!std::isfinite(L[a])) return std::nullopt;
+  for (int a = 0; a < 3; ++a)
+    wraps[a] = detail::makeAxisGrid(volume.kind(), volume.cyclic(), mode, n[a]).rule != detail::AxisGrid::ClampRule;
+
+  // One pass in memory order, keeping the previous plane and the first one.
+  double step[3] = {0, 0, 0};
+  auto note = [&step](int a, double d0, double d1) { step[a] = std::max(step[a], std::fabs(d1 - d0)); };
+  std::vector<double> plane(nx * ny), previous(nx * ny), first(nx * ny);
+  bool finite = true;
+  for (std::size_t k = 0; k < nz; ++k) {
+    for (std::size_t j = 0; j < ny; ++j) {
+      double* row = &plane[j * nx];
+      for (std::size_t i = 0; i < nx; ++i) {
+        const double d = volume.density((k * ny + j) * nx + i);
+        finite = finite && std::isfinite(d);
+        row[i] = d;
+        if (i > 0) note(0, row[i - 1], d);
+        if (j > 0) note(1, plane[(j - 1) * nx + i], d);
+        if (k > 0) note(2, previous[j * nx + i], d);
+      }
+      if (wraps[0]) note(0, row[nx - 1], row[0]);
+    }
+    if (wraps[1])
+      for (std::size_t i = 0; i < nx; ++i) note(1, plane[(ny - 1) * nx + i], plane[i]);
+    if (k == 0) first = plane;
+    std::swap(plane, previous);
   }
-  return Vec3{L[0], L[1], L[2]};
+  if (wraps[2])
+    for (std::size_t m = 0; m < nx * ny; ++m) note(2, previous[m], first[m]);
+  if (!finite) return std::nullopt;
+  return Vec3{double(n[0]) * step[0], double(n[1]) * step[1], double(n[2]) * step[2]};
 }
 
 double spreadBound(const Vec3& L, const Vec3& right, const Vec3& below) {

@@ -78,18 +78,25 @@ TEST(DensityLipschitz, TheBoundIsReachedBetweenTheTwoSamplesOfTheSteepestStep) {
 
 TEST(DensityLipschitz, AStockVolumesLastCellWrapsToItsFirstSample) {
   // stock trilinear interpolates the last cell between sample n-1 and sample 0 (axis_grid.h):
-  // along x the ramp 0, 1/3, 2/3, 1 climbs by 1/3 per cell, then falls by 1 in the last
-  Volume v(4, 2, 2, formatOf(Df3Kind::Stock, SampleType::UInt8, false));
-  for (int k = 0; k < 2; ++k)
-    for (int j = 0; j < 2; ++j)
-      for (int i = 0; i < 4; ++i) v.setDensity(i, j, k, i / 3.0);
-  const std::optional<Vec3> L = lipschitzBound(v, Interpolation::Trilinear);
-  ASSERT_TRUE(L);
-  EXPECT_DOUBLE_EQ(L->x, 4.0);
-  const Vec3 p{3.0 / 4, 0.25, 0.25}, q{3.9 / 4, 0.25, 0.25};
-  const double change = lookupDensity(v, Interpolation::Trilinear, p) - lookupDensity(v, Interpolation::Trilinear, q);
-  EXPECT_NEAR(change, 0.9, 1e-9);
-  EXPECT_NEAR(change, weightedDistance(*L, p, q), 1e-9);
+  // along the ramp's axis 0, 1/3, 2/3, 1 climbs by 1/3 per cell, then falls by 1 in the last
+  for (int axis = 0; axis < 3; ++axis) {
+    const int n[3] = {axis == 0 ? 4 : 2, axis == 1 ? 4 : 2, axis == 2 ? 4 : 2};
+    Volume v(n[0], n[1], n[2], formatOf(Df3Kind::Stock, SampleType::UInt8, false));
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i) v.setDensity(i, j, k, (axis == 0 ? i : axis == 1 ? j : k) / 3.0);
+    const std::optional<Vec3> L = lipschitzBound(v, Interpolation::Trilinear);
+    ASSERT_TRUE(L);
+    const double along[3] = {L->x, L->y, L->z};
+    EXPECT_DOUBLE_EQ(along[axis], 4.0) << "axis " << axis;
+    double p[3] = {0.25, 0.25, 0.25}, q[3] = {0.25, 0.25, 0.25};
+    p[axis] = 3.0 / 4;
+    q[axis] = 3.9 / 4;
+    const Vec3 pv{p[0], p[1], p[2]}, qv{q[0], q[1], q[2]};
+    const double change = lookupDensity(v, Interpolation::Trilinear, pv) - lookupDensity(v, Interpolation::Trilinear, qv);
+    EXPECT_NEAR(change, 0.9, 1e-9) << "axis " << axis;
+    EXPECT_NEAR(change, weightedDistance(*L, pv, qv), 1e-9) << "axis " << axis;
+  }
 }
 
 TEST(DensityLipschitz, AcrossEmptyFacesTheBoundHoldsOutsideTheCubeToo) {
