@@ -8,28 +8,24 @@
 #include <cmath>
 #include <random>
 
+#include "volume_test_util.h"
+
 namespace npr {
 namespace {
 
-Df3Format formatOf(Df3Kind kind, SampleType type, bool cyclic) {
-  Df3Format f;
-  f.kind = kind;
-  f.type = type;
-  f.cyclic = cyclic;
-  return f;
-}
+using npr_test::extendedFloat;
+using npr_test::stockFormat;
 
-// Random samples in [0, 1]; with emptyFaces the first and last plane of every axis hold 0.
+// npr_test::randomVolume (samples in [0, 1]), with the first and last plane of every axis
+// emptied when `emptyFaces`.
 Volume randomVolume(const Df3Format& f, int nx, int ny, int nz, unsigned seed, bool emptyFaces) {
-  Volume v(nx, ny, nz, f);
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const bool face = i == 0 || j == 0 || k == 0 || i == nx - 1 || j == ny - 1 || k == nz - 1;
-        v.setDensity(i, j, k, emptyFaces && face ? 0.0 : u(rng));
-      }
+  Volume v = *npr_test::randomVolume(nx, ny, nz, f, rng);
+  if (emptyFaces)
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i)
+          if (i == 0 || j == 0 || k == 0 || i == nx - 1 || j == ny - 1 || k == nz - 1) v.setDensity(i, j, k, 0.0);
   return v;
 }
 
@@ -38,9 +34,7 @@ double weightedDistance(const Vec3& L, const Vec3& p, const Vec3& q) {
 }
 
 TEST(DensityLipschitz, NoTwoPointsOfTheTrilinearDensityDifferByMoreThanTheBoundAllows) {
-  const Df3Format formats[] = {formatOf(Df3Kind::Extended, SampleType::Float32, false),
-                               formatOf(Df3Kind::Extended, SampleType::Float32, true),
-                               formatOf(Df3Kind::Stock, SampleType::UInt8, false)};
+  const Df3Format formats[] = {extendedFloat(false), extendedFloat(true), stockFormat(SampleType::UInt8)};
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> inCube(0.0, 0.999999), step(-0.2, 0.2);
   for (const Df3Format& f : formats) {
@@ -59,7 +53,7 @@ TEST(DensityLipschitz, NoTwoPointsOfTheTrilinearDensityDifferByMoreThanTheBoundA
 }
 
 TEST(DensityLipschitz, TheBoundIsReachedBetweenTheTwoSamplesOfTheSteepestStep) {
-  Volume v(6, 4, 4, formatOf(Df3Kind::Extended, SampleType::Float32, false));
+  Volume v(6, 4, 4, extendedFloat(false));
   v.setDensity(2, 1, 2, 0.3);
   v.setDensity(3, 1, 2, 0.9);  // the row along x: 0 0 0.3 0.9 0 0, steepest from 0.9 to 0
   const std::optional<Vec3> L = lipschitzBound(v, Interpolation::Trilinear);
@@ -81,7 +75,7 @@ TEST(DensityLipschitz, AStockVolumesLastCellWrapsToItsFirstSample) {
   // along the ramp's axis 0, 1/3, 2/3, 1 climbs by 1/3 per cell, then falls by 1 in the last
   for (int axis = 0; axis < 3; ++axis) {
     const int n[3] = {axis == 0 ? 4 : 2, axis == 1 ? 4 : 2, axis == 2 ? 4 : 2};
-    Volume v(n[0], n[1], n[2], formatOf(Df3Kind::Stock, SampleType::UInt8, false));
+    Volume v(n[0], n[1], n[2], stockFormat(SampleType::UInt8));
     for (int k = 0; k < n[2]; ++k)
       for (int j = 0; j < n[1]; ++j)
         for (int i = 0; i < n[0]; ++i) v.setDensity(i, j, k, (axis == 0 ? i : axis == 1 ? j : k) / 3.0);
@@ -100,7 +94,7 @@ TEST(DensityLipschitz, AStockVolumesLastCellWrapsToItsFirstSample) {
 }
 
 TEST(DensityLipschitz, AcrossEmptyFacesTheBoundHoldsOutsideTheCubeToo) {
-  const Volume v = randomVolume(formatOf(Df3Kind::Extended, SampleType::Float32, false), 6, 6, 6, 5, true);
+  const Volume v = randomVolume(extendedFloat(false), 6, 6, 6, 5, true);
   const std::optional<Vec3> L = lipschitzBound(v, Interpolation::Trilinear);
   ASSERT_TRUE(L);
   std::mt19937 rng(13);
@@ -113,13 +107,13 @@ TEST(DensityLipschitz, AcrossEmptyFacesTheBoundHoldsOutsideTheCubeToo) {
 }
 
 TEST(DensityLipschitz, NearestAndTricubicDensitiesHaveNoBound) {
-  const Volume v = randomVolume(formatOf(Df3Kind::Extended, SampleType::Float32, false), 4, 4, 4, 1, true);
+  const Volume v = randomVolume(extendedFloat(false), 4, 4, 4, 1, true);
   EXPECT_FALSE(lipschitzBound(v, Interpolation::Nearest)) << "a step at every voxel face";
   EXPECT_FALSE(lipschitzBound(v, Interpolation::Tricubic));
 }
 
 TEST(DensityLipschitz, APixelsSpreadToItsNeighboursStaysWithinItsBound) {
-  const Volume v = randomVolume(formatOf(Df3Kind::Extended, SampleType::Float32, true), 8, 8, 8, 9, false);
+  const Volume v = randomVolume(extendedFloat(true), 8, 8, 8, 9, false);
   const std::optional<Vec3> L = lipschitzBound(v, Interpolation::Trilinear);
   ASSERT_TRUE(L);
   std::mt19937 rng(17);

@@ -115,12 +115,12 @@ void OpenVdbTree::fill(int worker, const SampleBlock& b, double d) {
   for (int k = b.lo[2]; k < b.hi[2]; k += kLeaf)
     for (int j = b.lo[1]; j < b.hi[1]; j += kLeaf)
       for (int i = b.lo[0]; i < b.hi[0]; i += kLeaf) {
-        SampleBlock r = region_of(i, j, k, grid.res);
+        const SampleBlock whole = region_of(i, j, k, grid.res);
+        SampleBlock r = whole;
         for (int a = 0; a < 3; ++a) {
           r.lo[a] = std::max(r.lo[a], b.lo[a]);
           r.hi[a] = std::min(r.hi[a], b.hi[a]);
         }
-        const SampleBlock whole = region_of(i, j, k, grid.res);
         if (r.count() != whole.count())
           throw std::logic_error("VdbGridSink::fill: a block that cuts an 8³ region");
         put_region(*trees[worker], whole, [v](int, int, int) { return v; });
@@ -183,18 +183,11 @@ std::vector<VdbGridSummary> read_summary(const std::string& path) {
       s.index_max = {bb.max()[0], bb.max()[1], bb.max()[2]};
       if (auto fg = openvdb::gridPtrCast<openvdb::FloatGrid>(base)) {
         double lo = std::numeric_limits<double>::infinity(), hi = -lo, sum = 0;
-        for (auto it = fg->cbeginValueOn(); it; ++it) {
-          if (it.isVoxelValue()) {
-            const double v = *it;
-            lo = std::min(lo, v);
-            hi = std::max(hi, v);
-            sum += v;
-          } else {  // an active tile: its value for all its voxels
-            const double v = *it;
-            lo = std::min(lo, v);
-            hi = std::max(hi, v);
-            sum += v * double(it.getVoxelCount());
-          }
+        for (auto it = fg->cbeginValueOn(); it; ++it) {  // a voxel, or an active tile's voxels
+          const double v = *it;
+          lo = std::min(lo, v);
+          hi = std::max(hi, v);
+          sum += v * double(it.getVoxelCount());
         }
         if (s.active_voxels) {
           s.min = lo;

@@ -71,8 +71,9 @@ class NprMediaBinding
 					if(media.Npr_Style && media.Npr_Style->threshold && media.Npr_Style->threshold->edges == npr::EdgeMode::Smooth)
 					{
 						lipschitz = npr::lipschitzBound(*volume, finder->interpolation());
+						const npr::Vec3 zero = CubePoint(npr::Vec3{0, 0, 0}); // the map is affine
 						for(int a = 0; a < 3; a++)
-							cubeAxes[a] = CubeVector(npr::Vec3{a == 0 ? 1.0 : 0.0, a == 1 ? 1.0 : 0.0, a == 2 ? 1.0 : 0.0});
+							cubeAxes[a] = CubePoint(npr::Vec3{a == 0 ? 1.0 : 0.0, a == 1 ? 1.0 : 0.0, a == 2 ? 1.0 : 0.0}) - zero;
 					}
 					for(const WARP *w = warps; w != NULL; w = w->Next_Warp)
 						if(w->Warp_Type == TRANSFORM_WARP)
@@ -265,28 +266,15 @@ class NprMediaBinding
 			return v.x * cubeAxes[0] + v.y * cubeAxes[1] + v.z * cubeAxes[2];
 		}
 
-		npr::Vec3 CubeVector(const npr::Vec3& v) const
-		{
-			VECTOR q;
-			Make_Vector(q, v.x, v.y, v.z);
-			for(const WARP *warp = warps; warp != NULL; warp = warp->Next_Warp)
-				if(warp->Warp_Type == TRANSFORM_WARP)
-					MInvTransDirection(q, q, &(reinterpret_cast<const TRANS *>(warp)->Trans));
-			return npr::Vec3{q[X], q[Y], q[Z]};
-		}
-
 		// The ray in the same space; the map is affine, so the ray parameter t is the same on both
 		// sides.
 		npr::Ray CubeRay(const Ray& ray) const
 		{
+			const npr::Vec3 o{ray.Origin[X], ray.Origin[Y], ray.Origin[Z]};
+			const npr::Vec3 d{ray.Direction[X], ray.Direction[Y], ray.Direction[Z]};
 			npr::Ray r;
-			VECTOR p0, p1;
-			Assign_Vector(p0, ray.Origin);
-			VAdd(p1, ray.Origin, ray.Direction);
-			Npr_Warp(p0, warps);
-			Npr_Warp(p1, warps);
-			r.origin = npr::Vec3{p0[X], p0[Y], p0[Z]};
-			r.direction = npr::Vec3{p1[X] - p0[X], p1[Y] - p0[Y], p1[Z] - p0[Z]};
+			r.origin = CubePoint(o);
+			r.direction = CubePoint(o + d) - r.origin;
 			return r;
 		}
 
@@ -294,7 +282,7 @@ class NprMediaBinding
 		std::unique_ptr<npr::VdbCrossingFinder> vdbFinder;
 		std::unique_ptr<npr::VolumeGradient> gradient; // with the finder: its interpolant's gradient
 		std::optional<npr::Vec3> lipschitz;             // with the finder, for smooth edges (if bounded)
-		npr::Vec3 cubeAxes[3];                          // with lipschitz: CubeVector of x, y and z
+		npr::Vec3 cubeAxes[3];                          // with lipschitz: CubeOffset's images of x, y and z
 		std::shared_ptr<const hfvox::ModelDensityField> hyperfun; // a hyperfun pattern's model
 		npr::IntervalCrossingOptions hyperfunSearch;
 		const npr::DensityBoundGrid *hyperfunGrid = NULL;        // owned by the model
