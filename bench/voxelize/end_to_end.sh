@@ -3,8 +3,9 @@
 # `hfvox voxelize` minus the start-up time of the same command at --res 1 (loading, compiling,
 # writing a 1-sample file), one thread and two, for every model in models/, each the fastest of
 # REPEAT runs;
-# then steam at 1000³ into a sparse VDB, its wall time and peak memory (GNU time's maximum
-# resident set size). Ratios come from one run on one machine.
+# then steam at 1000³ into a sparse VDB and into a float DF3 (a 4 GB file, mostly holes), their
+# wall time and peak memory (GNU time's maximum resident set size). Ratios come from one run on
+# one machine.
 #
 #   bench/voxelize/end_to_end.sh HFVOX [RES] [REPEAT] [BIG_RES]   (defaults 200, 3, 1000)
 # Prints a markdown table; writes nothing but its scratch folder (removed at exit).
@@ -15,7 +16,8 @@ repeat=${3:-3}
 big=${4:-1000}
 here=$(cd "$(dirname "$0")/../.." && pwd)
 work=$(mktemp -d /tmp/hfvox-bench.XXXXXX)
-trap 'rm -rf "$work"' EXIT
+shm=$( [ -w /dev/shm ] && mktemp -d /dev/shm/hfvox-bench.XXXXXX || true)
+trap 'rm -rf "$work" ${shm:+"$shm"}' EXIT
 
 # How each model is sampled: as the build's volumes are (cmake/Volumes.cmake), the 4-D smoke at
 # the middle of its animation, and the turbulence cube over the cube itself, where it has density
@@ -39,7 +41,7 @@ wall() {
   local times=() t0 t1
   for _ in $(seq "$repeat"); do
     t0=$EPOCHREALTIME
-    "$hfvox" voxelize "$model" -o "$work/v.df3" --format df3-float --quiet "$@" >/dev/null
+    "$hfvox" voxelize "$model" -o "${out_dir:-$work}/v.df3" --format df3-float --quiet "$@" >/dev/null
     t1=$EPOCHREALTIME
     times+=("$(awk -v a="$t0" -v b="$t1" 'BEGIN {printf "%.6f", b - a}')")
   done
@@ -71,3 +73,25 @@ echo
 read -r secs kib < "$work/big"
 echo "steam at ${big}³ to VDB, 2 threads: $secs s wall, peak memory $(awk -v k="$kib" 'BEGIN {printf "%.0f", k / 1024}') MiB; file $(du -m "$work/big.vdb" | cut -f1) MiB"
 sed 's/^[^:]*: /  /' "$work/big.txt"
+/usr/bin/time -f "%e %M" -o "$work/big" "$hfvox" voxelize "$here/models/steam.hf" -o "$work/big.df3" --res "$big" \
+  --bbox -8,-8,-8,8,8,8 --format df3-float --range 0,0.25 --threads 2 --quiet
+read -r secs kib < "$work/big"
+echo "steam at ${big}³ to float DF3, 2 threads: $secs s wall, peak memory $(awk -v k="$kib" 'BEGIN {printf "%.0f", k / 1024}') MiB; file $(du -m --apparent-size "$work/big.df3" | cut -f1) MiB, $(du -m "$work/big.df3" | cut -f1) MiB on disk"
+rm -f "$work/big.df3"
+
+# Where two threads' time goes on the steam: the same runs with the file on a RAM file system
+# (/dev/shm: no disk waits, no fsync, no discards) and with --dense (80 times the work).
+steam=$here/models/steam.hf
+read -r -a extra <<<"$(settings steam)"
+ratio() {  # one thread / two threads, start-up subtracted, for wall() ARGS...
+  local s a1 a2
+  s=$(wall "$steam" --res 1 --threads 1 "${extra[@]}" "$@")
+  a1=$(wall "$steam" --res "$res" --threads 1 "${extra[@]}" "$@")
+  a2=$(wall "$steam" --res "$res" --threads 2 "${extra[@]}" "$@")
+  awk -v s="$s" -v a="$a1" -v b="$a2" 'BEGIN {printf "%.1f ms on one thread, %.1f ms on two: %.2f×", (a - s) * 1000, (b - s) * 1000, (a - s) / (b - s)}'
+}
+echo
+echo "steam at ${res}³, one thread / two threads, start-up subtracted (fastest of ${repeat}):"
+echo "  adaptive, file on disk: $(ratio)"
+[ -n "$shm" ] && echo "  adaptive, file in /dev/shm: $(out_dir=$shm ratio)"
+echo "  --dense, file on disk: $(ratio --dense)"

@@ -9,6 +9,7 @@
 #include "npr/df3.h"
 #include "options.h"
 #include "volume/atomic_output.h"
+#include "volume/df3_stream_sink.h"
 #include "volume/pov_include.h"
 #include "volume/vdb_file.h"
 #include "volume/volume_format.h"
@@ -120,11 +121,13 @@ int run_voxelize(const std::vector<std::string>& args) {
 
   const std::string what_volume = "a " + std::to_string(grid.res[0]) + "x" + std::to_string(grid.res[1]) + "x" +
                                   std::to_string(grid.res[2]) + " " + volume::volume_format_name(format) + " volume";
-  // A DF3 volume is dense: refused before any work. A VDB grid grows with the occupied blocks
-  // only: its sink refuses it while sampling, once it would exceed the limit.
+  // Memory follows the samples that may be stored (the DF3 sink holds those of the planes not
+  // yet written; a VDB grid keeps them all): where all of them might not fit, the model's
+  // interval bounds on a coarse grid of cells tell which share may need storing, before any
+  // sampling. A VDB sink also refuses to grow past the limit while sampling.
   const MemoryLimit limit = memory_limit(sopt.max_memory);
-  if (format != volume::VolumeFormat::Vdb)
-    check_memory(volume::memory_estimate(format, grid.voxel_count()), sopt.max_memory, what_volume);
+  const bool bound_the_share = format == volume::VolumeFormat::Vdb ||
+                               (limit.bytes && volume::memory_estimate(format, grid.res) > limit.bytes);
 
   const SamplingModel sm = load_sampling_model(model_path, copt, sopt, frames > 0);
   const int threads = thread_count(sopt);
@@ -143,9 +146,11 @@ int run_voxelize(const std::vector<std::string>& args) {
     ProgressBar bar("hfvox voxelize " + volume::base_name(outputs[f]), grid.voxel_count(), sopt.quiet);
     job.progress = [&](double x) { bar.update(x); };
     volume::VoxelizeStats st;
+    if (bound_the_share) {
+      const double share = volume::undecided_share(model, job, volume::df3_format(format).type);
+      check_memory(volume::memory_estimate(format, grid.res, share), sopt.max_memory, what_volume);
+    }
     if (format == volume::VolumeFormat::Vdb) {
-      const double share = volume::undecided_share(model, job, npr::SampleType::Float32);
-      check_memory(volume::memory_estimate(format, grid.voxel_count(), share), sopt.max_memory, what_volume);
       volume::VdbGridSink sink(grid, limit.bytes,
                                what_volume + ": its grid needs more than " + limit.describe() + "; nothing written");
       st = voxelize_model(sm, model, job, sink);
@@ -153,29 +158,17 @@ int run_voxelize(const std::vector<std::string>& args) {
       refuse_if_every_sample_failed(outputs[f], st);
       sink.write(outputs[f], "hfvox " + cmd);
     } else {
-      npr::Volume vol(grid.res[0], grid.res[1], grid.res[2], volume::df3_format(format));
-      volume::DenseVolumeSink sink(vol, true);
-      // The file is written as the volume fills, z slab by z slab, while the workers go on;
-      // planes nothing was written into are zeros the writer need not read.
-      npr::Df3Writer writer(outputs[f], vol);
-      const std::size_t plane = std::size_t(grid.res[0]) * std::size_t(grid.res[1]);
-      int next_plane = 0;
-      auto write_planes_before = [&](std::uint64_t end) {  // in runs of planes alike
-        const int ready = static_cast<int>(std::min<std::uint64_t>(end / plane, std::uint64_t(grid.res[2])));
-        while (next_plane < ready) {
-          const bool untouched = sink.plane_untouched(next_plane);
-          int last = next_plane + 1;
-          while (last < ready && sink.plane_untouched(last) == untouched) ++last;
-          if (untouched) writer.skipZeros(last * plane);
-          else writer.writeSamples(last * plane);
-          next_plane = last;
-        }
-      };
-      job.samples_ready = write_planes_before;
+      // The file is written as the volume fills, z slab by z slab, while the workers go on; the
+      // volume itself is never in memory, only the occupied blocks of planes not yet written.
+      const npr::Df3Format df3 = volume::df3_format(format);
+      volume::Df3StreamSink sink(grid.res[0], grid.res[1], grid.res[2], df3.type);
+      npr::Df3Writer writer(outputs[f], grid.res[0], grid.res[1], grid.res[2], df3);
+      const std::uint64_t plane = std::uint64_t(grid.res[0]) * std::uint64_t(grid.res[1]);
+      job.samples_ready = [&](std::uint64_t end) { sink.write_planes(writer, static_cast<int>(end / plane)); };
       st = voxelize_model(sm, model, job, sink);
       bar.finish();
       refuse_if_every_sample_failed(outputs[f], st);  // the writer then leaves nothing behind
-      write_planes_before(grid.voxel_count());
+      sink.write_planes(writer, grid.res[2]);
       writer.commit();
     }
     const std::string summary = summary_line(outputs[f], grid, sm.quantity, sopt.range, st, threads);

@@ -55,14 +55,23 @@ Volume::Volume(int nx, int ny, int nz, const Df3Format& format) : format_(format
   }
 }
 
+std::uint32_t rawDensity(SampleType type, double d) {
+  if (type == SampleType::Float32) {
+    const float f = float(d);
+    std::uint32_t bits;
+    std::memcpy(&bits, &f, 4);
+    return bits;
+  }
+  const double c = std::isnan(d) ? 0.0 : (d < 0.0 ? 0.0 : (d > 1.0 ? 1.0 : d));
+  return std::uint32_t(std::lround(c * sampleMaxValue(type)));
+}
+
 void Volume::setDensity(std::size_t n, double d) {
   if (format_.type == SampleType::Float32) {
     f32_[n] = float(d);
     return;
   }
-  const double maxv = sampleMaxValue(format_.type);
-  double c = std::isnan(d) ? 0.0 : (d < 0.0 ? 0.0 : (d > 1.0 ? 1.0 : d));
-  setRaw(n, std::uint32_t(std::lround(c * maxv)));
+  setRaw(n, rawDensity(format_.type, d));
 }
 
 std::uint32_t Volume::raw(std::size_t n) const {

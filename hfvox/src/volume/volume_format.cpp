@@ -2,6 +2,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace hfvox::volume {
 
 const char* const kVolumeFormatNames = "df3-8, df3-16, df3-32, df3-float, df3-text, vdb";
@@ -61,16 +64,15 @@ SampleCentring centring(VolumeFormat f) {
 
 int max_resolution(VolumeFormat) { return npr::kMaxDf3AxisSize; }
 
-std::uint64_t memory_estimate(VolumeFormat f, std::uint64_t voxels, double occupied_share) {
-  const npr::Df3Format d = df3_format(f);
-  const std::uint64_t samples = voxels * std::uint64_t(npr::sampleBytes(d.type));
-  constexpr std::uint64_t kChunk = std::uint64_t(4) << 20;  // the writer's buffer
-  switch (f) {
-    case VolumeFormat::Df3Text: return samples + kChunk;
-    // A float leaf node holds 8³ samples in about 2.1 KB (values, masks, origin): 4.2 bytes each.
-    case VolumeFormat::Vdb: return std::uint64_t(occupied_share * double(voxels) * 4.2);
-    default: return samples;
-  }
+std::uint64_t memory_estimate(VolumeFormat f, const std::array<int, 3>& res, double occupied_share) {
+  const double voxels = double(res[0]) * double(res[1]) * double(res[2]);
+  // A float leaf node holds 8³ samples in about 2.1 KB (values, masks, origin): 4.2 bytes each.
+  if (f == VolumeFormat::Vdb) return std::uint64_t(occupied_share * voxels * 4.2);
+  const double plane = double(res[0]) * double(res[1]) * 4.0;
+  const double run = plane * std::clamp(std::floor(double(8 << 20) / plane), 1.0, 32.0);  // df3_stream_sink.cpp
+  constexpr double kChunks = 4 << 20;        // the workers' chunks being filled
+  constexpr double kTextBuffer = 4 << 20;    // the text writer's buffer
+  return std::uint64_t(occupied_share * voxels * 4.0 + run + kChunks + (f == VolumeFormat::Df3Text ? kTextBuffer : 0.0));
 }
 
 std::uint64_t physical_memory_bytes() {

@@ -8,6 +8,7 @@
 //   vdb                    OpenVDB FloatGrid "density"; voxel-centred (VDB's own convention)
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -31,10 +32,11 @@ SampleCentring centring(VolumeFormat f);
 // The largest resolution per axis the format can describe.
 int max_resolution(VolumeFormat f);
 
-// Bytes a voxelize run holds at its peak for one volume of `voxels` samples: the samples (DF3,
-// written out in chunks), or for VDB the leaf nodes of the sparse grid, for the share of the
-// samples that may need one (voxelizer.h's undecided_share; 1 when unknown).
-std::uint64_t memory_estimate(VolumeFormat f, std::uint64_t voxels, double occupied_share = 1.0);
+// Bytes a voxelize run holds at its peak for one volume of res[0] x res[1] x res[2] samples,
+// of which `occupied_share` may be stored (voxelizer.h's undecided_share; 1 when unknown): for
+// DF3, the stored samples (4 bytes each, as if none were written before the end) and the planes
+// composed for the file (df3_stream_sink.h); for VDB, the leaf nodes of the sparse grid.
+std::uint64_t memory_estimate(VolumeFormat f, const std::array<int, 3>& res, double occupied_share = 1.0);
 
 // Physical memory of the machine (0 when it cannot be found out).
 std::uint64_t physical_memory_bytes();

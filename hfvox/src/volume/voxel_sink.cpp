@@ -2,20 +2,11 @@
 
 namespace hfvox::volume {
 
-void DenseVolumeSink::mark_written(const SampleBlock& b) {
-  for (int k = b.lo[2]; k < b.hi[2]; ++k) written_planes_[std::size_t(k)].store(true, std::memory_order_relaxed);
-}
-
 void DenseVolumeSink::fill(int, const SampleBlock& b, double d) {
-  // One stored value for the whole block: compute it once, copy its bits.
-  npr::Volume one(1, 1, 1, volume_.format());
-  one.setDensity(0, d);
-  const std::uint32_t raw = one.raw(0);
+  const std::uint32_t raw = npr::rawDensity(volume_.type(), d);  // one stored value for the whole block
   // Culled empty space in a new volume: its samples are +0 already. Not touching them also
-  // leaves their memory unmapped (a page costs its zeroing when first written, and the file
-  // writer skips the planes nothing was written into).
+  // leaves their memory unmapped (a page costs its zeroing when first written).
   if (raw == 0 && starts_zero_) return;
-  mark_written(b);
   for (int k = b.lo[2]; k < b.hi[2]; ++k)
     for (int j = b.lo[1]; j < b.hi[1]; ++j) {
       const std::size_t row = volume_.index(b.lo[0], j, k);
@@ -24,7 +15,6 @@ void DenseVolumeSink::fill(int, const SampleBlock& b, double d) {
 }
 
 void DenseVolumeSink::store(int, const SampleBlock& b, const double* d) {
-  mark_written(b);
   for (int k = b.lo[2]; k < b.hi[2]; ++k)
     for (int j = b.lo[1]; j < b.hi[1]; ++j) {
       const std::size_t row = volume_.index(b.lo[0], j, k);

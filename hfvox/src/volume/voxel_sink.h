@@ -1,12 +1,12 @@
-// Where voxelize puts the samples it computes: a dense npr::Volume (the DF3 formats) or a sparse
-// OpenVDB tree (volume/vdb_file.h). Blocks are boxes of sample indices; voxelize hands each
-// sample to the sink exactly once, either as part of a block of one constant density (filled
-// without evaluation) or with its own density. Workers call the sink concurrently, on disjoint
-// blocks, each with its worker number.
+// Where voxelize puts the samples it computes: a dense npr::Volume (slices, the library's
+// callers), a DF3 file as it fills (volume/df3_stream_sink.h) or a sparse OpenVDB tree
+// (volume/vdb_file.h). Blocks are boxes of sample indices; voxelize hands each sample to the sink
+// exactly once, either as part of a block of one constant density (filled without evaluation) or
+// with its own density. Workers call the sink concurrently, on disjoint blocks, each with its
+// worker number.
 #pragma once
 
 #include <array>
-#include <atomic>
 #include <cstddef>
 #include <vector>
 
@@ -38,26 +38,16 @@ class DenseVolumeSink final : public VoxelSink {
  public:
   // starts_zero: every sample of `volume` is still +0 (a new npr::Volume), so a block whose
   // stored value is +0 need not be written (each sample belongs to one block, written once).
-  DenseVolumeSink(npr::Volume& volume, bool starts_zero)
-      : volume_(volume), starts_zero_(starts_zero), written_planes_(std::size_t(volume.nz())) {}
+  DenseVolumeSink(npr::Volume& volume, bool starts_zero) : volume_(volume), starts_zero_(starts_zero) {}
   npr::SampleType sample_type() const override { return volume_.type(); }
   void begin(int) override {}
   void fill(int worker, const SampleBlock& block, double d) override;
   void store(int worker, const SampleBlock& block, const double* densities) override;
   void finish() override {}
-  // Nothing was written into z plane k of a volume that started zero: it is all +0 still, and
-  // its memory may never have been touched (a file writer need not read it). Valid for planes
-  // whose blocks are all done (written by workers before they said so).
-  bool plane_untouched(int k) const {
-    return starts_zero_ && !written_planes_[std::size_t(k)].load(std::memory_order_relaxed);
-  }
 
  private:
-  void mark_written(const SampleBlock& b);
-
   npr::Volume& volume_;
   bool starts_zero_;
-  std::vector<std::atomic<bool>> written_planes_;
 };
 
 }  // namespace hfvox::volume

@@ -99,15 +99,25 @@ void writeDf3File(const std::string& path, const Volume& volume);
 class Df3Writer {
  public:
   Df3Writer(const std::string& path, const Volume& volume);  // the volume must outlive the writer
+  // A writer with no volume behind it: the samples of an nx*ny*nz volume of this format come
+  // as raw values (writeRaw) and runs of zeros (skipZeros), so that the volume need never be
+  // in memory whole.
+  Df3Writer(const std::string& path, int nx, int ny, int nz, const Df3Format& format);
   ~Df3Writer();
   Df3Writer(const Df3Writer&) = delete;
   Df3Writer& operator=(const Df3Writer&) = delete;
-  // Samples up to (not including) index `end` are final: writes those not yet written.
+  // Samples up to (not including) index `end` are final: writes those not yet written (from
+  // the volume; std::logic_error for a writer without one).
   void writeSamples(std::size_t end);
   // The same for samples the caller knows are all zero (memory never written, say): they are
   // not read, and a long run of them becomes a hole in the file (text: written as zeros).
   void skipZeros(std::size_t end);
-  void commit();  // writes the rest and puts the file in place
+  // The next `count` samples, as Volume::raw gives them (integers, or a float's bits).
+  void writeRaw(const std::uint32_t* raw, std::size_t count);
+  std::size_t samplesWritten() const;
+  // Writes the rest (from the volume; a writer without one must have had every sample: else
+  // std::logic_error) and puts the file in place.
+  void commit();
 
  private:
   struct Impl;

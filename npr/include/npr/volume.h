@@ -42,6 +42,10 @@ struct Df3Format {
 int sampleBytes(SampleType type);
 // Largest raw integer value of a type (255, 65535, 4294967295); 1 for Float32.
 double sampleMaxValue(SampleType type);
+// The raw value Volume::setDensity stores for density d (what Volume::raw then gives): integer
+// types clamp d to [0,1] and round it to the nearest raw value (NaN gives 0); Float32 gives the
+// bits of float(d).
+std::uint32_t rawDensity(SampleType type, double d);
 // Name as the extended header spells it ("Char", "Int", "Float"; "UInt32" for stock 32-bit).
 const char* sampleTypeName(SampleType type);
 

@@ -29,7 +29,7 @@ volume_refused(AResolutionOfZero "the x resolution 0 is outside 1..65535"
   voxelize model.hf -o out.df3 --res 0 --bbox ${BOX})
 volume_refused(AResolutionAboveTheFormatsLimit "the y resolution 65536 is outside 1..65535"
   voxelize model.hf -o out.df3 --res 8,65536,8 --bbox ${BOX})
-volume_refused(AVolumeAboveMaxMemory "1000x1000x1000 df3-8 volume needs about 954 MiB, more than the limit of 100 MiB"
+volume_refused(AVolumeAboveMaxMemory "1000x1000x1000 df3-8 volume needs about [0-9]+ MiB, more than the limit of 100 MiB"
   voxelize model.hf -o out.df3 --res 1000 --bbox ${BOX} --max-memory 100M)
 volume_refused(AVolumeAboveHalfThePhysicalMemory "more than the limit of .* MiB [(]half of the physical memory[)]"
   voxelize model.hf -o out.vdb --format vdb --res 65535 --bbox ${BOX})

@@ -81,11 +81,15 @@ TEST(VolumeFormat, EveryNameParsesBackToItsFormatAndOthersAreRefused) {
   EXPECT_FALSE(parse_volume_format(""));
 }
 
-TEST(VolumeFormat, TheMemoryEstimateCoversAtLeastTheSamples) {
-  EXPECT_GE(memory_estimate(VolumeFormat::Df3_8, 1000), 1000u);
-  EXPECT_GE(memory_estimate(VolumeFormat::Df3_32, 1000), 4000u);
-  EXPECT_GE(memory_estimate(VolumeFormat::Vdb, 1000), 4000u);
-  EXPECT_GT(memory_estimate(VolumeFormat::Df3Text, 1000), memory_estimate(VolumeFormat::Df3Float, 1000) / 2);
+TEST(VolumeFormat, TheMemoryEstimateCoversTheSamplesThatMayBeStored) {
+  const std::array<int, 3> res{10, 10, 10};
+  for (VolumeFormat f : {VolumeFormat::Df3_8, VolumeFormat::Df3_32, VolumeFormat::Df3Float, VolumeFormat::Vdb}) {
+    EXPECT_GE(memory_estimate(f, res), 4000u) << volume_format_name(f) << ": 1000 samples, 4 bytes each";
+    EXPECT_LT(memory_estimate(f, res, 0.01), memory_estimate(f, res)) << volume_format_name(f);
+  }
+  EXPECT_GT(memory_estimate(VolumeFormat::Df3Text, res), memory_estimate(VolumeFormat::Df3Float, res));
+  // A DF3 writer composes at least one whole plane: 65535² floats, however little is occupied.
+  EXPECT_GT(memory_estimate(VolumeFormat::Df3_8, {65535, 65535, 2}, 0.0), std::uint64_t(65535) * 65535 * 4);
   EXPECT_GT(physical_memory_bytes(), 0u);
 }
 

@@ -188,26 +188,20 @@ TEST(Voxelizer, ProgressIsReportedUpToTheWholeVolume) {
   EXPECT_EQ(last, 1.0);
 }
 
-// A file writer skips the planes of a new volume that the sink never wrote into: so a plane
-// counts as written as soon as any block touches it with anything but the +0 it holds already.
-TEST(DenseVolumeSink, APlaneIsUntouchedUntilABlockStoresOrFillsSomethingButZeroInIt) {
+// A new volume holds +0 already, so culled empty space need not be written into it (its memory
+// stays untouched); a volume that may hold samples of an earlier use gets every block written.
+TEST(DenseVolumeSink, EmptySpaceIsWrittenIntoAVolumeThatMayHoldEarlierSamples) {
   npr::Df3Format f;
   npr::Volume v(8, 8, 8, f);
-  DenseVolumeSink sink(v, true);
-  SampleBlock low, middle, high;
-  low.hi = {8, 8, 2};                               // planes 0-1: culled empty space
-  middle.lo = {0, 0, 2}, middle.hi = {4, 4, 4};     // planes 2-3: evaluated samples, all zero
-  high.lo = {2, 2, 6}, high.hi = {3, 3, 7};         // plane 6: one sample filled with density 1
-  sink.fill(0, low, 0.0);
-  const std::vector<double> zeros(16 * 2, 0.0);
-  sink.store(0, middle, zeros.data());
-  sink.fill(0, high, 1.0);
-  const bool untouched[8] = {true, true, false, false, true, true, false, true};
-  for (int k = 0; k < 8; ++k) EXPECT_EQ(sink.plane_untouched(k), untouched[k]) << "plane " << k;
+  SampleBlock all, high;
+  all.hi = {8, 8, 8};
+  high.lo = {2, 2, 6}, high.hi = {3, 3, 7};
+  DenseVolumeSink fresh(v, true);
+  fresh.fill(0, high, 1.0);
   EXPECT_EQ(v.density(2, 2, 6), 1.0);
-  // A volume that may hold earlier samples has no untouched planes: all must be written.
   DenseVolumeSink reused(v, false);
-  for (int k = 0; k < 8; ++k) EXPECT_FALSE(reused.plane_untouched(k));
+  reused.fill(0, all, 0.0);
+  EXPECT_EQ(v.density(2, 2, 6), 0.0);
 }
 
 }  // namespace
