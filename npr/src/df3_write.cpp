@@ -272,8 +272,6 @@ Df3Writer::Df3Writer(const std::string& path, int nx, int ny, int nz, const Df3F
 
 Df3Writer::~Df3Writer() = default;
 
-std::size_t Df3Writer::samplesWritten() const { return impl_->written; }
-
 void Df3Writer::writeSamples(std::size_t end) {
   Impl& w = *impl_;
   if (!w.volume) throw std::logic_error("Df3Writer::writeSamples: the writer has no volume");

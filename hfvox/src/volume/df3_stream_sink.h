@@ -38,7 +38,7 @@ class Df3StreamSink final : public VoxelSink {
   void write_planes(npr::Df3Writer& writer, int end);
   int planes_written() const { return next_plane_; }
   // Blocks held, counted once for each band of 8 planes they cover that is not yet written, and
-  // the chunks of stored samples in use.
+  // the chunks of stored samples in use (both for tests, while no worker runs).
   std::size_t entries_held() const;
   std::size_t chunks_in_use();
 

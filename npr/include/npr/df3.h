@@ -114,7 +114,6 @@ class Df3Writer {
   void skipZeros(std::size_t end);
   // The next `count` samples, as Volume::raw gives them (integers, or a float's bits).
   void writeRaw(const std::uint32_t* raw, std::size_t count);
-  std::size_t samplesWritten() const;
   // Writes the rest (from the volume; a writer without one must have had every sample: else
   // std::logic_error) and puts the file in place.
   void commit();
