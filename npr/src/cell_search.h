@@ -179,12 +179,15 @@ void searchCells(Cells& cells, const Ray& ray, double ta, double tb, double segL
     fixedStart[a] = false;
   }
   double runningMax = 0, runningMaxAt = std::numeric_limits<double>::quiet_NaN();
-  while (nextWindow < count && runningMax >= T[nextWindow] + window) ++nextWindow;
+  auto passWindows = [&] {  // the windows that end at or below the running maximum
+    while (nextWindow < count && runningMax >= T[nextWindow] + window) ++nextWindow;
+  };
+  passWindows();
   auto noteValue = [&](double value, double t) {
     if (value > runningMax) {
       runningMax = value;
       runningMaxAt = t;
-      while (nextWindow < count && runningMax >= T[nextWindow] + window) ++nextWindow;
+      passWindows();
     }
   };
   // Nearest is piecewise constant: the pieces are the open cell intervals along the ray, and

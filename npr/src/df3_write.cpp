@@ -26,10 +26,6 @@ void putBE(std::vector<std::uint8_t>& out, std::uint32_t v, int width) {
   for (int b = width - 1; b >= 0; --b) out.push_back(std::uint8_t(v >> (8 * b)));
 }
 
-void putLE(std::vector<std::uint8_t>& out, std::uint32_t v, int width) {
-  for (int b = 0; b < width; ++b) out.push_back(std::uint8_t(v >> (8 * b)));
-}
-
 constexpr std::uint32_t kExponent = 0x7f800000u;
 
 std::uint32_t bitsAt(const void* floats, std::size_t n) {
@@ -109,13 +105,8 @@ bool isText(const Df3Format& f) { return f.kind == Df3Kind::Extended && f.encodi
 bool isBigEndian(const Df3Format& f) { return f.kind == Df3Kind::Stock || f.endian == Endian::Big; }
 constexpr bool kHostLittle = __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__;
 
-// The file's bytes of one raw sample (Volume::raw) with file index i, appended to buf.
-void appendSample(std::vector<std::uint8_t>& buf, const Df3Format& f, std::uint32_t raw, std::size_t i,
-                  std::size_t nx) {
-  if (!isText(f)) {
-    isBigEndian(f) ? putBE(buf, raw, sampleBytes(f.type)) : putLE(buf, raw, sampleBytes(f.type));
-    return;
-  }
+// The text of one raw sample (Volume::raw) with file index i and its separator, appended to buf.
+void appendText(std::vector<std::uint8_t>& buf, const Df3Format& f, std::uint32_t raw, std::size_t i, std::size_t nx) {
   char num[64];
   std::to_chars_result r;
   if (f.type == SampleType::Float32) {
@@ -129,35 +120,6 @@ void appendSample(std::vector<std::uint8_t>& buf, const Df3Format& f, std::uint3
   buf.push_back(textSeparatorAfter(i, nx));
 }
 
-// Samples [first, end) as the file stores them, emitted in pieces: straight from the volume's
-// memory where that already is the file's encoding, else through a buffer. Text: one x row per
-// line; floats in the shortest form that reads back to the same float.
-void emitSamples(const Volume& v, std::size_t first, std::size_t end, const Df3Chunk& emit) {
-  const Df3Format& f = v.format();
-  const int width = sampleBytes(f.type);
-  if (!isText(f) && (width == 1 || isBigEndian(f) != kHostLittle)) {
-    const void* memory = v.type() == SampleType::UInt8    ? static_cast<const void*>(v.samples8().data())
-                         : v.type() == SampleType::UInt16 ? static_cast<const void*>(v.samples16().data())
-                         : v.type() == SampleType::UInt32 ? static_cast<const void*>(v.samples32().data())
-                                                          : static_cast<const void*>(v.samplesFloat().data());
-    const std::uint8_t* bytes = static_cast<const std::uint8_t*>(memory) + first * std::size_t(width);
-    const std::size_t total = (end - first) * std::size_t(width);
-    for (std::size_t at = 0; at < total; at += kChunkBytes) emit(bytes + at, std::min(kChunkBytes, total - at));
-    return;
-  }
-  std::vector<std::uint8_t> buf;
-  buf.reserve(kChunkBytes + 64);
-  const std::size_t nx = std::size_t(v.nx());
-  for (std::size_t i = first; i < end; ++i) {
-    appendSample(buf, f, v.raw(i), i, nx);
-    if (buf.size() >= kChunkBytes) {
-      emit(buf.data(), buf.size());
-      buf.clear();
-    }
-  }
-  if (!buf.empty()) emit(buf.data(), buf.size());
-}
-
 // Raw samples are packed for the file in pieces of this many bytes: a buffer small enough to
 // stay in cache, large enough for AtomicFile::write to find holes of 64 KiB in.
 constexpr std::size_t kPackBytes = std::size_t(256) << 10;
@@ -169,10 +131,10 @@ void pack(const std::uint32_t* in, std::size_t m, std::uint8_t* out) {
     for (int b = 0; b < W; ++b) out[q * W + b] = std::uint8_t(in[q] >> (8 * (Big ? W - 1 - b : b)));
 }
 
-// The same as emitSamples for raw samples raw[0, count) whose file indices start at `first`:
-// 32-bit little-endian binary straight from memory (a float's bits are its little-endian bytes
-// on this host), other binary encodings packed through `scratch` (kept by the caller, so that
-// its pages are touched once), text through a buffer.
+// Raw samples raw[0, count) (Volume::raw) whose file indices start at `first`, as the file
+// stores them, emitted in pieces: 32-bit binary of the machine's byte order straight from memory
+// (a float's bits are its bytes), other binary encodings packed through `scratch` (kept by the
+// caller, so that its pages are touched once), text through it as well.
 void emitRaw(const std::uint32_t* raw, std::size_t count, std::size_t first, const Df3Format& f, std::size_t nx,
              std::vector<std::uint8_t>& scratch, const Df3Chunk& emit) {
   const int width = sampleBytes(f.type);
@@ -199,13 +161,40 @@ void emitRaw(const std::uint32_t* raw, std::size_t count, std::size_t first, con
   }
   scratch.clear();
   for (std::size_t n = 0; n < count; ++n) {
-    appendSample(scratch, f, raw[n], first + n, nx);
+    appendText(scratch, f, raw[n], first + n, nx);
     if (scratch.size() >= kChunkBytes) {
       emit(scratch.data(), scratch.size());
       scratch.clear();
     }
   }
   if (!scratch.empty()) emit(scratch.data(), scratch.size());
+}
+
+// Samples [first, end) of a volume as the file stores them, emitted in pieces: straight from
+// the volume's memory where that already is the file's encoding, else as raw values through
+// emitRaw. Text: one x row per line; floats in the shortest form that reads back to the same
+// float.
+void emitSamples(const Volume& v, std::size_t first, std::size_t end, const Df3Chunk& emit) {
+  const Df3Format& f = v.format();
+  const int width = sampleBytes(f.type);
+  if (!isText(f) && (width == 1 || isBigEndian(f) != kHostLittle)) {
+    const void* memory = v.type() == SampleType::UInt8    ? static_cast<const void*>(v.samples8().data())
+                         : v.type() == SampleType::UInt16 ? static_cast<const void*>(v.samples16().data())
+                         : v.type() == SampleType::UInt32 ? static_cast<const void*>(v.samples32().data())
+                                                          : static_cast<const void*>(v.samplesFloat().data());
+    const std::uint8_t* bytes = static_cast<const std::uint8_t*>(memory) + first * std::size_t(width);
+    const std::size_t total = (end - first) * std::size_t(width);
+    for (std::size_t at = 0; at < total; at += kChunkBytes) emit(bytes + at, std::min(kChunkBytes, total - at));
+    return;
+  }
+  constexpr std::size_t kPiece = kPackBytes / 4;
+  std::vector<std::uint32_t> raw(std::min(kPiece, end - first));
+  std::vector<std::uint8_t> scratch;
+  for (std::size_t at = first; at < end; at += kPiece) {
+    const std::size_t m = std::min(kPiece, end - at);
+    for (std::size_t q = 0; q < m; ++q) raw[q] = v.raw(at + q);
+    emitRaw(raw.data(), m, at, f, std::size_t(v.nx()), scratch, emit);
+  }
 }
 
 }  // namespace

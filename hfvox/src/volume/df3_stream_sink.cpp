@@ -9,15 +9,25 @@ namespace {
 
 constexpr int kBand = 8;                                    // z planes per list of blocks: a leaf's height
 constexpr std::size_t kChunkSamples = (std::size_t(2) << 20) / 4;  // 2 MiB: one huge page
-constexpr std::size_t kRunBytes = std::size_t(8) << 20;            // planes composed for one write
+constexpr std::size_t kRunBytes = std::size_t(8) << 20;            // planes composed for one write (at most)
 
 }  // namespace
 
+// Room for the planes one call is usually given (a slab of 32), within 8 MiB: few, large writes
+// (with 2 MiB, two threads took 8 ms longer on the 200³ steam: the writer's calls took the
+// workers' time).
+int Df3StreamSink::buffered_planes(int nx, int ny) {
+  const std::size_t plane_bytes = 4 * std::size_t(nx) * std::size_t(ny);
+  return int(std::clamp<std::size_t>(kRunBytes / plane_bytes, 1, 32));
+}
+
 Df3StreamSink::Df3StreamSink(int nx, int ny, int nz, npr::SampleType type)
-    : nx_(nx), ny_(ny), nz_(nz), band_count_((nz + kBand - 1) / kBand), type_(type) {}
+    : nx_(nx), ny_(ny), nz_(nz), band_count_((nz + kBand - 1) / kBand), type_(type),
+      run_capacity_(std::size_t(buffered_planes(nx, ny))),
+      run_(static_cast<std::uint32_t*>(npr::allocateZeroed(run_capacity_ * std::size_t(nx) * std::size_t(ny) * 4))) {}
 
 Df3StreamSink::~Df3StreamSink() {
-  if (run_) npr::releaseZeroed(run_, run_capacity_ * std::size_t(nx_) * std::size_t(ny_) * sizeof(std::uint32_t));
+  npr::releaseZeroed(run_, run_capacity_ * std::size_t(nx_) * std::size_t(ny_) * sizeof(std::uint32_t));
   for (Chunk& c : current_) release(c);
   for (Chunk& c : full_) release(c);
   for (Chunk& c : free_) release(c);
@@ -102,13 +112,6 @@ std::size_t Df3StreamSink::chunks_in_use() {
 void Df3StreamSink::write_planes(npr::Df3Writer& writer, int end) {
   end = std::min(end, nz_);
   const std::size_t plane = std::size_t(nx_) * std::size_t(ny_);
-  if (!run_) {
-    // Room for the planes one call is usually given (a slab of 32), within 8 MiB: few, large
-    // writes (with a 2 MiB run, two threads took 8 ms longer on the 200³ steam: the writer's
-    // calls took the workers' time).
-    run_capacity_ = std::size_t(std::clamp<std::size_t>(kRunBytes / (4 * plane), 1, 32));
-    run_ = static_cast<std::uint32_t*>(npr::allocateZeroed(run_capacity_ * plane * sizeof(std::uint32_t)));
-  }
   for (; next_plane_ < end; ++next_plane_) {
     const int k = next_plane_;
     if (run_rows_.size() == run_capacity_) flush_run(writer);

@@ -27,6 +27,10 @@ class Df3StreamSink final : public VoxelSink {
   Df3StreamSink(const Df3StreamSink&) = delete;
   Df3StreamSink& operator=(const Df3StreamSink&) = delete;
 
+  // How many planes of nx*ny samples the sink composes before it writes them (its buffer holds
+  // that many planes of 4-byte raw values: at least one, whatever its size).
+  static int buffered_planes(int nx, int ny);
+
   npr::SampleType sample_type() const override { return type_; }
   void begin(int workers) override;
   void fill(int worker, const SampleBlock& block, double d) override;
@@ -72,8 +76,8 @@ class Df3StreamSink final : public VoxelSink {
   std::vector<Chunk> free_;                // reusable chunks
   // Planes composed but not yet written: consecutive ones from the file's position on, each with
   // the rows [j0, j1) it filled; the rest of run_ is zeros.
-  std::uint32_t* run_ = nullptr;
-  std::size_t run_capacity_ = 0;  // planes
+  std::size_t run_capacity_;  // planes: buffered_planes()
+  std::uint32_t* run_;
   std::vector<std::pair<int, int>> run_rows_;
   int next_plane_ = 0;
 };

@@ -2,8 +2,7 @@
 
 #include <unistd.h>
 
-#include <algorithm>
-#include <cmath>
+#include "volume/df3_stream_sink.h"
 
 namespace hfvox::volume {
 
@@ -68,8 +67,7 @@ std::uint64_t memory_estimate(VolumeFormat f, const std::array<int, 3>& res, dou
   const double voxels = double(res[0]) * double(res[1]) * double(res[2]);
   // A float leaf node holds 8³ samples in about 2.1 KB (values, masks, origin): 4.2 bytes each.
   if (f == VolumeFormat::Vdb) return std::uint64_t(occupied_share * voxels * 4.2);
-  const double plane = double(res[0]) * double(res[1]) * 4.0;
-  const double run = plane * std::clamp(std::floor(double(8 << 20) / plane), 1.0, 32.0);  // df3_stream_sink.cpp
+  const double run = double(res[0]) * double(res[1]) * 4.0 * Df3StreamSink::buffered_planes(res[0], res[1]);
   constexpr double kChunks = 4 << 20;        // the workers' chunks being filled
   constexpr double kTextBuffer = 4 << 20;    // the text writer's buffer
   return std::uint64_t(occupied_share * voxels * 4.0 + run + kChunks + (f == VolumeFormat::Df3Text ? kTextBuffer : 0.0));

@@ -85,20 +85,14 @@ const npr::SampleType kTypes[] = {npr::SampleType::Float32, npr::SampleType::UIn
                                   npr::SampleType::UInt32};
 
 TEST(AdaptiveVoxelizer, EveryModelInModelsStoresWhatEvaluatingEverySampleStores) {
-  for (const auto& entry : std::filesystem::directory_iterator(HFVOX_MODELS_DIR)) {
-    if (entry.path().extension() != ".hf") continue;
-    const std::string name = entry.path().filename().string();
-    const std::string source = read_model(name);
-    const ObjectInfo info = list_objects(source, name).front();
-    const SampledQuantity q = info.s_dim ? SampledQuantity::attr(1) : SampledQuantity::function();
-    const Model m = compile_for(source, q);
+  test::for_each_model([](const std::string& name, const ObjectInfo& info, const SampledQuantity& q, const Model& m) {
     for (npr::SampleType type : kTypes) {
       const SampleCentring c = type == npr::SampleType::Float32 ? SampleCentring::Voxel : SampleCentring::Vertex;
       for (ValueRange range : {ValueRange{0, 1}, ValueRange{0, 0.25}})
         expect_same_as_dense(m, grid_of(36, c, 8.0), q, type, range, info.x_dim == 4 ? 0.6 : 0.0,
                              name + " " + npr::sampleTypeName(type) + " range " + std::to_string(range.hi));
     }
-  }
+  });
 }
 
 // f decides where the attribute counts: blocks across the surface f = 0 are never culled, blocks

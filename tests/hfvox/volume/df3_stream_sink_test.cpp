@@ -93,13 +93,7 @@ void expect_same_file(const Model& m, const VoxelizeJob& job, const npr::Df3Form
 }
 
 TEST(Df3StreamSink, EveryModelStreamsTheFileOfItsVolumeInMemory) {
-  for (const auto& entry : std::filesystem::directory_iterator(HFVOX_MODELS_DIR)) {
-    if (entry.path().extension() != ".hf") continue;
-    const std::string name = entry.path().filename().string();
-    const std::string source = read_model(name);
-    const ObjectInfo info = list_objects(source, name).front();
-    const SampledQuantity q = info.s_dim ? SampledQuantity::attr(1) : SampledQuantity::function();
-    const Model m = compile_for(source, q);
+  test::for_each_model([](const std::string& name, const ObjectInfo& info, const SampledQuantity& q, const Model& m) {
     for (const Df3Case& c : encodings()) {
       VoxelizeJob job;
       const bool stock = c.format.kind == npr::Df3Kind::Stock;
@@ -110,7 +104,7 @@ TEST(Df3StreamSink, EveryModelStreamsTheFileOfItsVolumeInMemory) {
       job.threads = 3;
       expect_same_file(m, job, c.format, name + " " + c.name);
     }
-  }
+  });
 }
 
 TEST(Df3StreamSink, DenseAndAdaptiveOnOneThreadOrSeveralStreamTheSameFile) {

@@ -27,6 +27,20 @@ inline std::string read_model(const std::string& name) {
   return ss.str();
 }
 
+// Calls each(name, info, quantity, model) for every model in models/: its first object, compiled
+// for s[1] if it has attributes, else for f.
+template <class Each>
+void for_each_model(Each each) {
+  for (const auto& entry : std::filesystem::directory_iterator(HFVOX_MODELS_DIR)) {
+    if (entry.path().extension() != ".hf") continue;
+    const std::string name = entry.path().filename().string();
+    const std::string source = read_model(name);
+    const ObjectInfo info = list_objects(source, name).front();
+    const SampledQuantity q = info.s_dim ? SampledQuantity::attr(1) : SampledQuantity::function();
+    each(name, info, q, compile_for(source, q));
+  }
+}
+
 // A fresh folder under /tmp, removed with everything in it when the object goes.
 class ScratchDir {
  public:
