@@ -37,7 +37,9 @@ TEST(CompileErrors, AnUnterminatedBodyNamesTheMissingBrace) {
 // array at run-time indices compiled to two million instructions (seconds).
 TEST(CompileErrors, AModelThatCompilesToMoreInstructionsThanTheBoundIsRefusedAtTheStatementThatPassesIt) {
   const char* source =
-      "my_model(x[3], a[1]) {\n  array p[5000];\n  k = 1;\n  while (k < 3) loop\n    p[k] = x[1];\n"
+      // (the loop's end depends on the point, so that it runs at run time, and p[k] is stored at an
+      // index known only then: one instruction per element)
+      "my_model(x[3], a[1]) {\n  array p[5000];\n  k = 1;\n  while (k < 3 + 0 * x[1]) loop\n    p[k] = x[1];\n"
       "    k = k + 1;\n  endloop;\n  my_model = p[1];\n}\n";
   CompileOptions small;
   small.max_instructions = 4000;

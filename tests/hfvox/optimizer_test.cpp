@@ -70,5 +70,87 @@ TEST(Optimizer, UnoptimizedAndOptimizedTapesAgree) {
   for (size_t i = 0; i < pts.size(); ++i) EXPECT_EQ(a[i].values, b[i].values);
 }
 
+// Control points built in a loop, as the gallery's candle and explosion build them: the loop
+// reads nothing of the point.
+const char* kControlPointLoop =
+    "my_model(x[3], a[1]) {\n"
+    "  array v[12];\n"
+    "  i = 0;\n"
+    "  while (i < 4) loop\n"
+    "    t = i / 3;\n"
+    "    r = 0;\n"
+    "    if (t > 0.3) then r = 0.9 * (t - 0.3) * (t - 0.3) * 4; endif;\n"
+    "    v[3 * i + 1] = r * sin(11 * t) + 0.4 * t;\n"
+    "    v[3 * i + 2] = -5 + 11 * t;\n"
+    "    v[3 * i + 3] = r * cos(11 * t);\n"
+    "    i = i + 1;\n"
+    "  endloop;\n"
+    "  my_model = x[1] * v[4] + x[2] * v[8] + x[3] * v[12] + i;\n"
+    "}\n";
+
+TEST(Optimizer, ALoopThatReadsNothingOfThePointRunsAtCompileTime) {
+  // What is left is the sum of three products: no loop, no stores at a run-time index.
+  EXPECT_EQ(instructions(kControlPointLoop, {}), 6);
+  EXPECT_GT(instructions(kControlPointLoop, {}, true, false), 100);
+  CompileOptions plain;
+  plain.optimize = false;
+  const std::vector<std::vector<double>> pts = {{0.3, -0.7, 1.1}, {2, 1, -0.5}, {0, 0, 0}};
+  const auto folded = run(kControlPointLoop, pts), looped = run(kControlPointLoop, pts, plain);
+  for (size_t i = 0; i < pts.size(); ++i) EXPECT_EQ(folded[i].values, looped[i].values) << "point " << i;
+}
+
+TEST(Optimizer, ALoopThatReadsThePointStaysALoop) {
+  const char* src = "my_model(x[3], a[1]) { i = 0; y = 0; while i < 3 loop y = y + x[1]; i = i + 1; endloop; my_model = y; }";
+  EXPECT_GT(instructions(src, {}), 3);
+  EXPECT_EQ(run(src, {{2, 0, 0}})[0].values[0], 6.0);
+}
+
+TEST(Optimizer, AConstantLoopUnderAConditionOnThePointStaysALoop) {
+  // Only the points that take the branch run it (and spend its steps): it cannot be run once
+  // for all of them.
+  const char* src = "my_model(x[3], a[1]) { y = 1; if x[1] > 0 then i = 0; while i < 3 loop y = y * 2; i = i + 1; "
+                    "endloop; endif; my_model = y; }";
+  EXPECT_GT(instructions(src, {}), 3);
+  const auto r = run(src, {{1, 0, 0}, {-1, 0, 0}});
+  EXPECT_EQ(r[0].values[0], 8.0);
+  EXPECT_EQ(r[1].values[0], 1.0);
+}
+
+TEST(Optimizer, StepsALoopTookAtCompileTimeCountAgainstEveryPointsStepLimit) {
+  // 60 steps at compile time, then 50 at the point: past a limit of 100, within one of 110.
+  const char* src = "my_model(x[3], a[1]) { i = 0; while i < 60 loop i = i + 1; endloop; j = 0; "
+                    "while j < 50 + 0 * x[1] loop j = j + 1; endloop; my_model = i + j; }";
+  for (bool optimize : {true, false}) {
+    CompileOptions o;
+    o.optimize = optimize;
+    o.max_steps = 100;
+    EXPECT_TRUE(run(src, {{0, 0, 0}}, o)[0].has(ErrorKind::StepLimit)) << "optimize " << optimize;
+    o.max_steps = 110;
+    const Point p = run(src, {{0, 0, 0}}, o)[0];
+    EXPECT_FALSE(p.has(ErrorKind::StepLimit)) << "optimize " << optimize;
+    EXPECT_EQ(p.values[0], 110.0);
+  }
+}
+
+TEST(Optimizer, AConstantLoopPastTheStepLimitIsLeftToRunTimeAndRaisesThere) {
+  // A loop that never ends compiles at once and stops at the limit at every point.
+  const char* src = "my_model(x[3], a[1]) { i = 0; while 1 loop i = i + 1; endloop; my_model = x[1] + i; }";
+  CompileOptions o;
+  o.max_steps = 1000;
+  EXPECT_TRUE(run(src, {{0, 0, 0}}, o)[0].has(ErrorKind::StepLimit));
+}
+
+TEST(Optimizer, AnIndexOutOfRangeInAConstantLoopIsARunTimeErrorAsWithoutFolding) {
+  const char* src = "my_model(x[3], a[1]) { array v[2]; i = 0; while i < 3 loop i = i + 1; v[i] = i; endloop; "
+                    "my_model = x[1] + v[2]; }";
+  EXPECT_EQ(compile_error(src), "");
+  EXPECT_TRUE(run(src, {{0, 0, 0}})[0].has(ErrorKind::IndexRange));
+}
+
+TEST(Optimizer, AScalarFirstAssignedInALoopThatNeverRunsIsZeroAfterIt) {
+  const char* src = "my_model(x[3], a[1]) { while 0 loop k = 5; endloop; my_model = x[1] + k; }";
+  EXPECT_EQ(run(src, {{2, 0, 0}})[0].values[0], 2.0);
+}
+
 }  // namespace
 }  // namespace hfvox::test

@@ -54,6 +54,18 @@ class Builder {
   // Optimizes for these outputs and lays out the tape.
   Tape finish(const std::vector<int>& outputs);
 
+  // Where the tape is now, and a way back to it: what was emitted after the mark is dropped
+  // (with the loops it added). For an attempt that may fail (a loop run at compile time); the
+  // attempt's common subexpressions must live in a scope of its own, popped before rewinding.
+  struct Mark {
+    std::size_t code, loops;
+  };
+  Mark mark() const { return {code_.size(), loops_.size()}; }
+  void rewind(const Mark& m) {
+    code_.resize(m.code);
+    loops_.resize(m.loops);
+  }
+
   int emitted_count() const;  // instructions so far, without labels
   std::size_t code_size() const { return code_.size(); }  // the same with labels, at no cost
 

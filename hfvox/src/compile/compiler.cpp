@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "compile/builder.h"
@@ -92,8 +93,12 @@ void collect_assigned(const StmtList& list, std::set<std::string>& scalars, std:
 
 class Compiler {
  public:
-  Compiler(const front::Program& p, Builder& b, std::int64_t max_instructions)
-      : prog_(p), B_(b), max_instructions_(max_instructions) {}
+  Compiler(const front::Program& p, Builder& b, std::int64_t max_instructions, std::int64_t max_steps)
+      : prog_(p), B_(b), max_instructions_(max_instructions), max_steps_(max_steps) {}
+
+  // Steps (loop iterations) that loops run at compile time took: every point would have spent
+  // them, so the run-time step budget is that much smaller.
+  std::int64_t steps_at_compile_time() const { return steps_at_compile_time_; }
 
   ObjectResult object(const ObjectDef& o, const std::vector<int>& x, const std::vector<int>& a,
                       const std::vector<int>& s, int guard) {
@@ -311,7 +316,53 @@ class Compiler {
     B_.place_label(skip);
   }
 
+  // A loop that reads nothing of the point (control points built in a loop, ...) folds to
+  // constants in every iteration: it runs here, once, instead of at every point of every batch
+  // and box. Only outside any condition on the point (guard < 0), where every point would run it
+  // and spend its steps. Anything that cannot be folded (an instruction left to run time, an
+  // error, the step limit, the work budget) abandons the attempt and leaves no trace of it.
+  bool run_at_compile_time(const Stmt& s, Env& env, int guard) {
+    if (guard >= 0 || !B_.optimizing()) return false;
+    const Builder::Mark mark = B_.mark();
+    const std::int64_t steps = steps_at_compile_time_;
+    const std::size_t warnings = warnings_.size();
+    Env run = env;
+    bool folded = false;
+    B_.push_scope();
+    try {
+      folded = fold_loop(s, run, mark);
+    } catch (const CompileError&) {
+      folded = false;  // e.g. an index out of range: left to run time, where it is counted per point
+    }
+    B_.pop_scope();
+    if (!folded) {
+      B_.rewind(mark);
+      steps_at_compile_time_ = steps;
+      warnings_.resize(warnings);
+      return false;
+    }
+    env = std::move(run);
+    return true;
+  }
+
+  // Runs the loop on constants; false as soon as anything is not one.
+  bool fold_loop(const Stmt& s, Env& env, const Builder::Mark& mark) {
+    std::set<std::string> scalars, arrays;
+    collect_assigned(s.body, scalars, arrays);
+    for (const auto& n : scalars)  // as the loop at run time: a scalar first assigned in it is 0 before
+      if (!env.arrays.count(n) && !env.scalars.count(n)) env.scalars[n] = B_.constant(0.0);
+    for (;;) {
+      const std::optional<double> c = B_.constant_value(op1(Op::Truthy, expr(*s.value, env, -1)));
+      if (!c || B_.code_size() != mark.code) return false;
+      if (*c == 0.0) return true;
+      if (++steps_at_compile_time_ > max_steps_ || fold_work_ > kFoldWork) return false;
+      statements(s.body, env, -1);
+      if (B_.code_size() != mark.code) return false;
+    }
+  }
+
   void while_statement(const Stmt& s, Env& env, int guard) {
+    if (run_at_compile_time(s, env, guard)) return;
     std::set<std::string> scalars, arrays;
     collect_assigned(s.body, scalars, arrays);
     Builder::LoopInfo loop;
@@ -374,6 +425,7 @@ class Compiler {
 
   // ---- expressions ----
   int expr(const Expr& e, Env& env, int guard) {
+    ++fold_work_;
     switch (e.kind) {
       case Expr::Kind::Number: return B_.constant(e.number);
       case Expr::Kind::Variable: {
@@ -611,6 +663,12 @@ class Compiler {
   const front::Program& prog_;
   Builder& B_;
   const std::int64_t max_instructions_;
+  const std::int64_t max_steps_;
+  std::int64_t steps_at_compile_time_ = 0;
+  // Expressions compiled so far; loops stop running at compile time past kFoldWork (a bound on
+  // the compile's time, whatever the loops; the rest run at run time as usual).
+  std::int64_t fold_work_ = 0;
+  static constexpr std::int64_t kFoldWork = 2'000'000;
   std::vector<const ObjectDef*> stack_;
 };
 
@@ -660,7 +718,7 @@ CompiledObject compile_object(const front::Program& program, const CompileOption
       throw CompileError(program.file_name, o.pos.line, o.pos.column,
                          "s[" + std::to_string(i) + "] was asked for, but '" + o.written_name +
                              (o.s_dim ? "' has s[" + std::to_string(o.s_dim) + "]" : "' has no attributes s[]"));
-  Compiler c(program, b, options.max_instructions);
+  Compiler c(program, b, options.max_instructions, options.max_steps);
   ObjectResult r = c.object(o, x, a, s, -1);
   std::vector<int> outputs;
   if (options.outputs.f) outputs.push_back(r.value);
@@ -669,6 +727,7 @@ CompiledObject compile_object(const front::Program& program, const CompileOption
   out.info = object_info(o);
   out.tape = b.finish(outputs);
   out.warnings = c.warnings();
+  out.steps_at_compile_time = c.steps_at_compile_time();
   return out;
 }
 

@@ -15,6 +15,9 @@ struct CompiledObject {
   // "file:line:column: warning: ..." for calls that are valid but probably not what was meant
   // (each once, in source order).
   std::vector<std::string> warnings;
+  // Iterations of the loops that ran at compile time (they read nothing of the point): spent
+  // by every point before it starts, so they count against its step limit.
+  std::int64_t steps_at_compile_time = 0;
 };
 
 // Throws CompileError: unknown names, wrong argument counts or types, constant indices out of

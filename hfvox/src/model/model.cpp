@@ -52,7 +52,7 @@ Model Model::compile(std::string_view source, const std::string& file_name, cons
   auto m = std::make_shared<tape::CompiledModel>();
   m->tape = std::move(c.tape);
   m->info = c.info;
-  m->max_steps = options.max_steps;
+  m->max_steps = options.max_steps - c.steps_at_compile_time;
   m->noise = std::make_unique<lib::NoiseTables>(options.noise_seed);
   auto impl = std::make_unique<Impl>();
   impl->compiled = std::move(m);
