@@ -6,6 +6,7 @@
 
 #include "npr/hatching.h"
 #include "npr/ink_lines.h"
+#include "npr/row_bands.h"
 #include "npr/stroke_pass.h"
 
 namespace npr {
@@ -16,13 +17,12 @@ LevelRecord::LevelRecord(const MediaStyle* style, int width, int height)
       height_(height),
       levels_(int(style->thresholds.size())),
       merged_(std::size_t(width) * std::size_t(height), 0),
-      depths_(std::size_t(width) * std::size_t(height) * std::size_t(levels_),
-              std::numeric_limits<float>::infinity()) {
+      depths_(std::size_t(width) * std::size_t(height) * std::size_t(levels_)) {
   if (style->strokesNeedBackground()) {
     background_.assign(std::size_t(width) * std::size_t(height) * 5, 0.0f);
     backgroundSet_.assign(std::size_t(width) * std::size_t(height), 0);
   }
-  if (style->needsSurfaces()) surfaces_.assign(std::size_t(width) * std::size_t(height), SurfaceSample{});
+  if (style->needsSurfaces()) surfaces_ = ZeroedArray<SurfaceSample>(std::size_t(width) * std::size_t(height));
   if (style->needsPixelScale()) {
     PixelScale none;
     none.a = std::numeric_limits<float>::quiet_NaN();
@@ -63,14 +63,17 @@ void LevelRecord::recordBackground(int x, int y, const float rgbft[5]) {
 
 void LevelRecord::record(int x, int y, const CrossingResult& found) {
   const std::size_t i = index(x, y);
-  const int level = std::min(found.level, levels_);
-  merged_[i] = std::uint8_t(std::max<int>(merged_[i], level));
+  const int level = std::min(found.level, levels_), reached = merged_[i];
+  merged_[i] = std::uint8_t(std::max<int>(reached, level));
   float* d = &depths_[i * std::size_t(levels_)];
-  for (int k = 0; k < level; ++k) d[k] = std::min(d[k], float(found.firstCrossing[k]));
+  // the depths of levels not reached before are +infinity (their memory still zero)
+  for (int k = 0; k < level; ++k)
+    d[k] = std::min(k < reached ? d[k] : std::numeric_limits<float>::infinity(), float(found.firstCrossing[k]));
 }
 
 float LevelRecord::depth(int x, int y, int mergedLevel) const {
-  if (mergedLevel < 1 || mergedLevel > levels_) return std::numeric_limits<float>::infinity();
+  if (mergedLevel < 1 || mergedLevel > levels_ || mergedLevel > merged_[index(x, y)])
+    return std::numeric_limits<float>::infinity();
   return depths_[index(x, y) * std::size_t(levels_) + std::size_t(mergedLevel - 1)];
 }
 
@@ -190,59 +193,62 @@ std::vector<int> mergedLevelsOf(const std::vector<int>& levelOf) {
 
 }  // namespace
 
-bool FrameRecord::applyPass() {
+bool FrameRecord::applyPass(int threads) {
   bool any = false;
   // Each style's hatching and lines first, then its cartoon outline, then its strokes on top.
   for (const LevelRecord* r : records()) {
     const MediaStyle& style = r->style();
-    any = inkPass(*r) || any;
+    any = inkPass(*r, threads) || any;
     if (style.threshold && style.threshold->outline) {
       any = true;
-      strokePass(*r, style.outlineStrokeStyle(), r->thresholdLevels(), mergedLevelsOf(style.thresholdLevelOf));
+      strokePass(*r, style.outlineStrokeStyle(), r->thresholdLevels(), mergedLevelsOf(style.thresholdLevelOf), threads);
     }
     if (style.strokes) {
       any = true;
-      strokePass(*r, style.strokes->style, r->strokeLevels(), mergedLevelsOf(style.strokeLevelOf));
+      strokePass(*r, style.strokes->style, r->strokeLevels(), mergedLevelsOf(style.strokeLevelOf), threads);
     }
   }
   return any;
 }
 
-bool FrameRecord::inkPass(const LevelRecord& record) {
+bool FrameRecord::inkPass(const LevelRecord& record, int threads) {
   const MediaStyle& style = record.style();
   if (!style.needsSurfaces()) return false;
   const SurfaceImageView surfaces = record.surfaces();
   const ThresholdStyle& levels = *style.threshold;
   const HatchStyle* hatch = levels.lit && levels.lit->hatch ? &*levels.lit->hatch : nullptr;
   std::vector<std::vector<InkSegment>> lines;
-  for (const LineStyle& l : levels.lines) lines.push_back(findInkLines(surfaces, l));
-  // Only the rows that show a surface can change.
+  for (const LineStyle& l : levels.lines) lines.push_back(findInkLines(surfaces, l, threads));
+  // Only the rows that show a surface can change; only those that reached a level can.
   int top = height_, bottom = -1;
-  for (int y = 0; y < height_; ++y)
-    for (int x = 0; x < width_; ++x)
+  for (int y = 0; y < height_; ++y) {
+    bool reached = false;
+    for (int x = 0; x < width_ && !reached; ++x) reached = record.mergedLevel(x, y) != 0;
+    for (int x = 0; x < width_ && reached; ++x)
       if (surfaces.at(x, y).level != 0) {
         top = std::min(top, y);
         bottom = y;
         break;
       }
+  }
   if (bottom < top) return true;
   const int rows = bottom - top + 1;
   const SurfaceImageView band{surfaces.samples + std::size_t(top) * std::size_t(width_), width_, rows};
   drawOver(0, top, width_, rows, [&](const RgbaImageView& colour, const RgbaImageView& coverage) {
-    for (const RgbaImageView& image : {colour, coverage}) {
-      if (hatch) drawHatching(*hatch, levels.lit->tones, band, image, top);
-      for (std::size_t i = 0; i < lines.size(); ++i) {
-        std::vector<InkSegment> shifted = lines[i];
-        for (InkSegment& g : shifted) g.from.y -= top, g.to.y -= top;
-        drawInkSegments(shifted, levels.lines[i].colour, image);
-      }
+    // The colours and the drawn opacity get the same coverage, computed once for both.
+    const std::vector<RgbaImageView> images{colour, coverage};
+    if (hatch) drawHatching(*hatch, levels.lit->tones, band, images, top, threads);
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      std::vector<InkSegment> shifted = lines[i];
+      for (InkSegment& g : shifted) g.from.y -= top, g.to.y -= top;
+      drawInkSegments(shifted, levels.lines[i].colour, images, threads);
     }
-  });
+  }, threads);
   return true;
 }
 
 void FrameRecord::strokePass(const LevelRecord& record, const StrokeStyle& style,
-                             const std::vector<std::uint8_t>& levels, const std::vector<int>& mergedOf) {
+                             const std::vector<std::uint8_t>& levels, const std::vector<int>& mergedOf, int threads) {
   std::vector<Stroke> strokes = extractStrokes(LevelMapView{levels.data(), width_, height_}, style);
   // World widths: each stroke as wide as the level's depth at its ends asks (npr/world_width.h).
   for (Stroke& k : strokes) {
@@ -282,39 +288,45 @@ void FrameRecord::strokePass(const LevelRecord& record, const StrokeStyle& style
   drawOver(left, top, w, h, [&](const RgbaImageView& colour, const RgbaImageView& coverage) {
     drawStrokes(strokes, style, colour, background);
     drawStrokes(strokes, style, coverage, background);
-  });
+  }, threads);
 }
 
 // What is drawn goes over the traced colours as over an opaque picture (what the output file
 // shows without an alpha channel) and, for the alpha channel, over nothing: the second image
 // ends up holding each pixel's drawn opacity.
-void FrameRecord::drawOver(int left, int top, int w, int h, const Draw& draw) {
+void FrameRecord::drawOver(int left, int top, int w, int h, const Draw& draw, int threads) {
   changedTop_ = changedTop_ < 0 ? top : std::min(changedTop_, top);
   changedBottom_ = std::max(changedBottom_, top + h - 1);
   const std::size_t n = std::size_t(w) * std::size_t(h);
-  std::vector<float> colour(n * 4), coverage(n * 4, 0.0f);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const float* src = &rgbft_[(std::size_t(y + top) * std::size_t(width_) + std::size_t(x + left)) * 5];
-      float* dst = &colour[(std::size_t(y) * std::size_t(w) + std::size_t(x)) * 4];
-      dst[0] = src[0];
-      dst[1] = src[1];
-      dst[2] = src[2];
-      dst[3] = 1.0f;
-    }
-  draw(RgbaImageView{colour.data(), w, h}, RgbaImageView{coverage.data(), w, h});
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      float* dst = &rgbft_[(std::size_t(y + top) * std::size_t(width_) + std::size_t(x + left)) * 5];
-      const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
-      dst[0] = colour[i * 4 + 0];
-      dst[1] = colour[i * 4 + 1];
-      dst[2] = colour[i * 4 + 2];
-      // What is drawn is no longer seen through: filter and transmit shrink by its opacity.
-      const float keep = 1.0f - coverage[i * 4 + 3];
-      dst[3] *= keep;
-      dst[4] *= keep;
-    }
+  // Both are written row band by row band below (the coverage only where something is drawn).
+  const std::unique_ptr<float[]> colour(new float[n * 4]);
+  ZeroedArray<float> coverage(n * 4);
+  forEachRowBand(0, h, threads, [&](int, int y0, int y1) {
+    for (int y = y0; y < y1; ++y)
+      for (int x = 0; x < w; ++x) {
+        const float* src = &rgbft_[(std::size_t(y + top) * std::size_t(width_) + std::size_t(x + left)) * 5];
+        float* dst = &colour[(std::size_t(y) * std::size_t(w) + std::size_t(x)) * 4];
+        dst[0] = src[0];
+        dst[1] = src[1];
+        dst[2] = src[2];
+        dst[3] = 1.0f;
+      }
+  });
+  draw(RgbaImageView{colour.get(), w, h}, RgbaImageView{coverage.data(), w, h});
+  forEachRowBand(0, h, threads, [&](int, int y0, int y1) {
+    for (int y = y0; y < y1; ++y)
+      for (int x = 0; x < w; ++x) {
+        float* dst = &rgbft_[(std::size_t(y + top) * std::size_t(width_) + std::size_t(x + left)) * 5];
+        const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
+        dst[0] = colour[i * 4 + 0];
+        dst[1] = colour[i * 4 + 1];
+        dst[2] = colour[i * 4 + 2];
+        // What is drawn is no longer seen through: filter and transmit shrink by its opacity.
+        const float keep = 1.0f - coverage[i * 4 + 3];
+        dst[3] *= keep;
+        dst[4] *= keep;
+      }
+  });
 }
 
 }  // namespace npr

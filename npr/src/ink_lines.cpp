@@ -7,6 +7,7 @@
 #include <cstring>
 #include <unordered_map>
 
+#include "npr/row_bands.h"
 #include "stroke_raster.h"
 
 namespace npr {
@@ -28,16 +29,18 @@ struct EdgeMark {
   double worldPerPixel = kNaN;
 };
 
-// Per pixel, the marks of its edges to the right and below, for one kind of line.
+// Per pixel of the rows [firstRow, firstRow + rows), the marks of its edges to the right and
+// below, for one kind of line.
 class EdgeMarks {
  public:
-  EdgeMarks(int width, int height) : width_(width), marks_(std::size_t(width) * std::size_t(height) * 2) {}
+  EdgeMarks(int width, int firstRow, int rows)
+      : width_(width), firstRow_(firstRow), marks_(std::size_t(width) * std::size_t(rows) * 2) {}
   EdgeMark& at(int x, int y, EdgeAxis axis) {
-    return marks_[(std::size_t(y) * std::size_t(width_) + std::size_t(x)) * 2 + (axis == EdgeAxis::Right ? 0 : 1)];
+    return marks_[(std::size_t(y - firstRow_) * std::size_t(width_) + std::size_t(x)) * 2 + (axis == EdgeAxis::Right ? 0 : 1)];
   }
 
  private:
-  int width_;
+  int width_, firstRow_;
   std::vector<EdgeMark> marks_;
 };
 
@@ -91,35 +94,48 @@ bool facingFlipsBetween(const SurfaceSample& a, const SurfaceSample& b) {
   return (a.facing > 0 && b.facing < 0) || (a.facing < 0 && b.facing > 0);
 }
 
-std::vector<double> smoothedRadialCurvature(const SurfaceImageView& view) {
+namespace {
+
+// One [1 2 1] / 4 pass of the smoothing along `axis` over the rows [y0, y1): `in` to `out`.
+void smoothAlong(const SurfaceImageView& view, EdgeAxis axis, const std::vector<double>& k, std::vector<double>& pass,
+                 int y0, int y1) {
+  const int W = view.width, H = view.height;
+  const int dx = axis == EdgeAxis::Right ? 1 : 0, dy = 1 - dx;
+  for (int y = y0; y < y1; ++y)
+    for (int x = 0; x < W; ++x) {
+      const std::size_t i = std::size_t(y) * std::size_t(W) + std::size_t(x);
+      double sum = 2 * k[i], weight = 2;
+      if (!std::isfinite(sum)) { pass[i] = k[i]; continue; }
+      const SurfaceSample& s = view.at(x, y);
+      if (x + dx < W && y + dy < H && connected(s, view.at(x + dx, y + dy), axis)) {
+        const double v = k[i + std::size_t(dx + dy * W)];
+        if (std::isfinite(v)) sum += v, weight += 1;
+      }
+      if (x - dx >= 0 && y - dy >= 0 && connected(view.at(x - dx, y - dy), s, axis)) {
+        const double v = k[i - std::size_t(dx + dy * W)];
+        if (std::isfinite(v)) sum += v, weight += 1;
+      }
+      pass[i] = sum / weight;
+    }
+}
+
+}  // namespace
+
+std::vector<double> smoothedRadialCurvature(const SurfaceImageView& view, int threads) {
   const int W = view.width, H = view.height;
   std::vector<double> k(std::size_t(W) * std::size_t(H)), pass(k.size());
-  for (std::size_t i = 0; i < k.size(); ++i) k[i] = view.samples[i].radialCurvature;
+  // A pixel without a surface has no curvature, whatever its sample's other fields hold.
+  for (std::size_t i = 0; i < k.size(); ++i) k[i] = view.samples[i].level != 0 ? view.samples[i].radialCurvature : kNaN;
   // [1 2 1] / 4 along x, then along y, over the neighbours on the same surface (weights renormalised)
   for (EdgeAxis axis : {EdgeAxis::Right, EdgeAxis::Down}) {
-    const int dx = axis == EdgeAxis::Right ? 1 : 0, dy = 1 - dx;
-    for (int y = 0; y < H; ++y)
-      for (int x = 0; x < W; ++x) {
-        const std::size_t i = std::size_t(y) * std::size_t(W) + std::size_t(x);
-        double sum = 2 * k[i], weight = 2;
-        if (!std::isfinite(sum)) { pass[i] = k[i]; continue; }
-        const SurfaceSample& s = view.at(x, y);
-        if (x + dx < W && y + dy < H && connected(s, view.at(x + dx, y + dy), axis)) {
-          const double v = k[i + std::size_t(dx + dy * W)];
-          if (std::isfinite(v)) sum += v, weight += 1;
-        }
-        if (x - dx >= 0 && y - dy >= 0 && connected(view.at(x - dx, y - dy), s, axis)) {
-          const double v = k[i - std::size_t(dx + dy * W)];
-          if (std::isfinite(v)) sum += v, weight += 1;
-        }
-        pass[i] = sum / weight;
-      }
+    forEachRowBand(0, H, threads, [&](int, int y0, int y1) { smoothAlong(view, axis, k, pass, y0, y1); });
     k.swap(pass);
   }
   return k;
 }
 
-std::vector<double> radialCurvatureDerivatives(const SurfaceImageView& view, const std::vector<double>& curvature) {
+std::vector<double> radialCurvatureDerivatives(const SurfaceImageView& view, const std::vector<double>& curvature,
+                                               int threads) {
   const int W = view.width, H = view.height;
   std::vector<double> out(std::size_t(W) * std::size_t(H), kNaN);
   auto kappa = [&](int x, int y) { return curvature[std::size_t(y) * std::size_t(W) + std::size_t(x)]; };
@@ -136,7 +152,8 @@ std::vector<double> radialCurvatureDerivatives(const SurfaceImageView& view, con
     if (before) return kappa(x, y) - kappa(x - dx, y - dy);
     return kNaN;
   };
-  for (int y = 0; y < H; ++y)
+  forEachRowBand(0, H, threads, [&](int, int y0, int y1) {
+  for (int y = y0; y < y1; ++y)
     for (int x = 0; x < W; ++x) {
       const SurfaceSample& s = view.at(x, y);
       if (s.level == 0 || !std::isfinite(kappa(x, y)) || !s.hasSteps()) continue;
@@ -148,6 +165,7 @@ std::vector<double> radialCurvatureDerivatives(const SurfaceImageView& view, con
       const double a = (rw * dd - dw * rd) / det, b = (dw * rr - rw * rd) / det;
       out[std::size_t(y) * std::size_t(W) + std::size_t(x)] = a * slope(x, y, 1, 0) + b * slope(x, y, 0, 1);
     }
+  });
   return out;
 }
 
@@ -159,47 +177,57 @@ void requireView(const SurfaceImageView& view) {
                                 std::to_string(view.height) + " has no samples");
 }
 
-// Suggestive contour marks: kappa_r changes sign along a connected edge and the interpolated
-// derivative, times the squared camera distance, exceeds the threshold.
-void markSuggestive(const SurfaceImageView& view, double threshold, EdgeMarks& marks) {
-  const std::vector<double> kappa = smoothedRadialCurvature(view);
-  const std::vector<double> derivative = radialCurvatureDerivatives(view, kappa);
-  auto strength = [&](int x, int y) {
-    const double l = view.at(x, y).cameraDistance;
-    return derivative[std::size_t(y) * std::size_t(view.width) + std::size_t(x)] * l * l;
-  };
-  for (int y = 0; y < view.height; ++y)
-    for (int x = 0; x < view.width; ++x)
-      for (EdgeAxis axis : {EdgeAxis::Right, EdgeAxis::Down}) {
-        const int bx = axis == EdgeAxis::Right ? x + 1 : x, by = axis == EdgeAxis::Right ? y : y + 1;
-        if (bx >= view.width || by >= view.height) continue;
-        const SurfaceSample& a = view.at(x, y);
-        const SurfaceSample& b = view.at(bx, by);
-        const double ka = kappa[std::size_t(y) * std::size_t(view.width) + std::size_t(x)];
-        const double kb = kappa[std::size_t(by) * std::size_t(view.width) + std::size_t(bx)];
-        if (!std::isfinite(ka) || !std::isfinite(kb) || (ka < 0) == (kb < 0) || !connected(a, b, axis)) continue;
-        const double at = ka / (ka - kb);
-        const double sa = strength(x, y), sb = strength(bx, by);
-        const double s = std::isfinite(sa) && std::isfinite(sb) ? sa + at * (sb - sa) : (std::isfinite(sa) ? sa : sb);
-        if (!(s > threshold)) continue;
-        EdgeMark& m = marks.at(x, y, axis);
-        m.on = true;
-        m.at = at;
-        m.worldPerPixel = 0.5 * (double(a.worldPerPixel) + double(b.worldPerPixel));
-      }
-}
+// A suggestive contour's mark: kappa_r changes sign along a connected edge and the
+// interpolated derivative, times the squared camera distance, exceeds the threshold.
+class SuggestiveMarks {
+ public:
+  SuggestiveMarks(const SurfaceImageView& view, double threshold, int threads)
+      : view_(view),
+        threshold_(threshold),
+        kappa_(smoothedRadialCurvature(view, threads)),
+        derivative_(radialCurvatureDerivatives(view, kappa_, threads)) {}
+
+  EdgeMark operator()(int x, int y, EdgeAxis axis) const {
+    EdgeMark m;
+    const int bx = axis == EdgeAxis::Right ? x + 1 : x, by = axis == EdgeAxis::Right ? y : y + 1;
+    const SurfaceSample& a = view_.at(x, y);
+    const SurfaceSample& b = view_.at(bx, by);
+    const double ka = kappa_[index(x, y)], kb = kappa_[index(bx, by)];
+    if (!std::isfinite(ka) || !std::isfinite(kb) || (ka < 0) == (kb < 0) || !connected(a, b, axis)) return m;
+    const double at = ka / (ka - kb);
+    const double sa = strength(x, y), sb = strength(bx, by);
+    const double s = std::isfinite(sa) && std::isfinite(sb) ? sa + at * (sb - sa) : (std::isfinite(sa) ? sa : sb);
+    if (!(s > threshold_)) return m;
+    m.on = true;
+    m.at = at;
+    m.worldPerPixel = 0.5 * (double(a.worldPerPixel) + double(b.worldPerPixel));
+    return m;
+  }
+
+ private:
+  std::size_t index(int x, int y) const { return std::size_t(y) * std::size_t(view_.width) + std::size_t(x); }
+  double strength(int x, int y) const {
+    const double l = view_.at(x, y).cameraDistance;
+    return derivative_[index(x, y)] * l * l;
+  }
+  const SurfaceImageView& view_;
+  double threshold_;
+  std::vector<double> kappa_, derivative_;
+};
 
 StrokePoint markPoint(int x, int y, EdgeAxis axis, const EdgeMark& m) {
   return axis == EdgeAxis::Right ? StrokePoint{x + 0.5 + m.at, y + 0.5} : StrokePoint{x + 0.5, y + 0.5 + m.at};
 }
 
-// Joins the marks cell by cell of the grid of pixel centres (cell (x, y): pixels x..x+1, y..y+1).
-void joinMarks(EdgeMarks& marks, int W, int H, const LineStyle& style, InkLineKind kind, std::vector<InkSegment>& out) {
+// Joins the marks cell by cell of the grid of pixel centres (cell (x, y): pixels x..x+1, y..y+1),
+// for the cells of rows [c0, c1).
+void joinMarks(EdgeMarks& marks, int W, int c0, int c1, const LineStyle& style, InkLineKind kind,
+               std::vector<InkSegment>& out) {
   struct Point {
     StrokePoint at;
     double width;
   };
-  for (int y = 0; y + 1 < H; ++y)
+  for (int y = c0; y < c1; ++y)
     for (int x = 0; x + 1 < W; ++x) {
       Point points[4];
       int n = 0;
@@ -251,44 +279,81 @@ void dropShortPieces(std::vector<InkSegment>& segments, std::size_t first) {
 
 }  // namespace
 
-std::vector<InkSegment> findInkLines(const SurfaceImageView& view, const LineStyle& style) {
+namespace {
+
+// The segments of one kind of line, from markOf(x, y, axis), the mark of pixel (x, y)'s edge to
+// its neighbour along `axis` (inside the frame), appended to `out`. Each band of cell rows marks
+// the edges of its own pixel rows and joins its own cells, from the read-only samples; the
+// bands' segments, one after the other, come in the order one thread finds them.
+template <class MarkOf>
+void findLines(const SurfaceImageView& view, const LineStyle& style, InkLineKind kind, int threads,
+               const MarkOf& markOf, std::vector<InkSegment>& out) {
+  const int W = view.width, cellRows = view.height - 1;
+  std::vector<std::vector<InkSegment>> found(std::size_t(rowBandCount(cellRows, threads)));
+  forEachRowBand(0, cellRows, threads, [&](int band, int c0, int c1) {
+    EdgeMarks marks(W, c0, c1 - c0 + 1);  // cells of rows c0..c1-1 join pixel rows c0..c1
+    for (int y = c0; y <= c1; ++y)
+      for (int x = 0; x < W; ++x) {
+        if (x + 1 < W) marks.at(x, y, EdgeAxis::Right) = markOf(x, y, EdgeAxis::Right);
+        if (y < c1) marks.at(x, y, EdgeAxis::Down) = markOf(x, y, EdgeAxis::Down);
+      }
+    joinMarks(marks, W, c0, c1, style, kind, found[std::size_t(band)]);
+  });
+  const std::size_t first = out.size();
+  for (const std::vector<InkSegment>& f : found) out.insert(out.end(), f.begin(), f.end());
+  dropShortPieces(out, first);
+}
+
+}  // namespace
+
+std::vector<InkSegment> findInkLines(const SurfaceImageView& view, const LineStyle& style, int threads) {
   if (auto e = lineStyleError(style, 1)) throw std::invalid_argument(*e);
   requireView(view);
   std::vector<InkSegment> out;
   if (view.width == 0 || view.height == 0) return out;
   if (style.silhouettes) {
-    EdgeMarks marks(view.width, view.height);
-    for (int y = 0; y < view.height; ++y)
-      for (int x = 0; x < view.width; ++x) {
-        if (x + 1 < view.width) marks.at(x, y, EdgeAxis::Right) = silhouetteMark(view.at(x, y), view.at(x + 1, y), EdgeAxis::Right);
-        if (y + 1 < view.height) marks.at(x, y, EdgeAxis::Down) = silhouetteMark(view.at(x, y), view.at(x, y + 1), EdgeAxis::Down);
-      }
-    joinMarks(marks, view.width, view.height, style, InkLineKind::Silhouette, out);
-    dropShortPieces(out, 0);
+    const auto silhouette = [&](int x, int y, EdgeAxis axis) {
+      return silhouetteMark(view.at(x, y), axis == EdgeAxis::Right ? view.at(x + 1, y) : view.at(x, y + 1), axis);
+    };
+    findLines(view, style, InkLineKind::Silhouette, threads, silhouette, out);
   }
-  if (style.suggestive) {
-    EdgeMarks marks(view.width, view.height);
-    markSuggestive(view, style.suggestiveThreshold, marks);
-    const std::size_t first = out.size();
-    joinMarks(marks, view.width, view.height, style, InkLineKind::Suggestive, out);
-    dropShortPieces(out, first);
-  }
+  if (style.suggestive)
+    findLines(view, style, InkLineKind::Suggestive, threads, SuggestiveMarks(view, style.suggestiveThreshold, threads), out);
   return out;
 }
 
 void drawInkSegments(const std::vector<InkSegment>& segments, const StrokeColour& colour, const RgbaImageView& image) {
-  if (segments.empty() || image.width <= 0 || image.height <= 0) return;
-  detail::LevelCoverage coverage(image.width, image.height);
+  drawInkSegments(segments, colour, std::vector<RgbaImageView>{image}, 1);
+}
+
+void drawInkSegments(const std::vector<InkSegment>& segments, const StrokeColour& colour,
+                     const std::vector<RgbaImageView>& images, int threads) {
+  if (segments.empty() || images.empty()) return;
+  const int W = images[0].width, H = images[0].height;
+  for (const RgbaImageView& image : images)
+    if (image.width != W || image.height != H)
+      throw std::invalid_argument("ink lines: images of " + std::to_string(W) + "x" + std::to_string(H) + " and " +
+                                  std::to_string(image.width) + "x" + std::to_string(image.height));
+  if (W <= 0 || H <= 0) return;
   const StrokeLevelStyle look;  // plain brush, no taper: a straight anti-aliased line
-  for (const InkSegment& g : segments) {
-    Stroke s;
-    s.start = g.from;
-    s.end = g.to;
-    s.control = {0.5 * (g.from.x + g.to.x), 0.5 * (g.from.y + g.to.y)};
-    s.width = float(g.width);
-    coverage.add(s, look, 1.0, 0);
-  }
-  coverage.compositeInto(image, colour, false, BackgroundView{});
+  // Each band of rows draws every segment that can reach it into its own rows: the coverage of a
+  // pixel is the largest of the segments' there, whichever thread finds it and in whatever order.
+  forEachRowBand(0, H, threads, [&](int, int y0, int y1) {
+    detail::LevelCoverage coverage(W, H, y0, y1 - y0);
+    for (const InkSegment& g : segments) {
+      const double reach = 0.5 * g.width + 2.0;  // beyond the coverage's reach (stroke_raster.h)
+      if (std::fmax(g.from.y, g.to.y) + reach < y0 || std::fmin(g.from.y, g.to.y) - reach > y1) continue;
+      Stroke s;
+      s.start = g.from;
+      s.end = g.to;
+      s.control = {0.5 * (g.from.x + g.to.x), 0.5 * (g.from.y + g.to.y)};
+      s.width = float(g.width);
+      coverage.add(s, look, 1.0, 0);
+    }
+    for (const RgbaImageView& image : images)
+      coverage.blendInto(RgbaImageView{image.pixels + std::size_t(y0) * std::size_t(W) * 4, W, y1 - y0}, colour, false,
+                         BackgroundView{});
+  });
 }
 
 }  // namespace npr

@@ -35,8 +35,20 @@ double strokeCoverage(double distance, double width) {
   return width * std::clamp(1.0 - distance, 0.0, 1.0);
 }
 
-LevelCoverage::LevelCoverage(int width, int height)
-    : width_(width), height_(height), coverage_(std::size_t(width) * std::size_t(height), 0.0f) {}
+LevelCoverage::LevelCoverage(int width, int height) : LevelCoverage(width, height, 0, height) {}
+
+LevelCoverage::LevelCoverage(int width, int height, int firstRow, int rows)
+    : width_(width),
+      height_(height),
+      firstRow_(firstRow),
+      rows_(rows),
+      coverage_(std::size_t(width) * std::size_t(std::max(rows, 0)), 0.0f) {}
+
+void LevelCoverage::rowSpan(double lo, double hi, int& first, int& last) const {
+  pixelSpan(lo, hi, height_, first, last);  // as in the whole frame, then cut to the window
+  first = std::max(first, firstRow_);
+  last = std::min(last, firstRow_ + rows_ - 1);
+}
 
 void LevelCoverage::add(const Stroke& stroke, const StrokeLevelStyle& look, double inkRadius, std::uint64_t seed) {
   const std::vector<PathVertex> path = strokePath(stroke, look, inkRadius);
@@ -48,7 +60,7 @@ void LevelCoverage::add(const Stroke& stroke, const StrokeLevelStyle& look, doub
 }
 
 void LevelCoverage::raise(int x, int y, float cov) {
-  const std::size_t i = std::size_t(y) * std::size_t(width_) + std::size_t(x);
+  const std::size_t i = std::size_t(y - firstRow_) * std::size_t(width_) + std::size_t(x);
   if (cov <= coverage_[i]) return;
   if (coverage_[i] == 0.0f) touched_.push_back(i);
   coverage_[i] = cov;
@@ -58,7 +70,7 @@ void LevelCoverage::addSegment(const PathVertex& a, const PathVertex& b, BrushKi
   const double r = coverageRadius(std::max(a.width, b.width));
   int x0, x1, y0, y1;
   pixelSpan(std::min(a.x, b.x) - r, std::max(a.x, b.x) + r, width_, x0, x1);
-  pixelSpan(std::min(a.y, b.y) - r, std::max(a.y, b.y) + r, height_, y0, y1);
+  rowSpan(std::min(a.y, b.y) - r, std::max(a.y, b.y) + r, y0, y1);
   const double abx = b.x - a.x, aby = b.y - a.y;
   const double abLength2 = abx * abx + aby * aby;
   for (int y = y0; y <= y1; ++y) {
@@ -104,7 +116,7 @@ void LevelCoverage::addDab(double cx, double cy, double tx, double ty, double wi
   const double ex = std::abs(tx) * hx + std::abs(ty) * hy, ey = std::abs(ty) * hx + std::abs(tx) * hy;
   int x0, x1, y0, y1;
   pixelSpan(cx - ex, cx + ex, width_, x0, x1);
-  pixelSpan(cy - ey, cy + ey, height_, y0, y1);
+  rowSpan(cy - ey, cy + ey, y0, y1);
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
       const double px = x + 0.5 - cx, py = y + 0.5 - cy;
@@ -115,31 +127,39 @@ void LevelCoverage::addDab(double cx, double cy, double tx, double ty, double wi
     }
 }
 
-void LevelCoverage::compositeInto(const RgbaImageView& image, const StrokeColour& level, bool fromBackground,
-                                  const BackgroundView& background) {
+void blendPixel(float* px, float c, const StrokeColour& colour) {
+  const float opaque = 1.0f - colour.filter - colour.transmit;
+  const float rgb[3] = {colour.red, colour.green, colour.blue};
+  // Premultiplied: the background shows through by 1 - c + c * (filter * rgb + transmit)
+  // per channel and the stroke adds c * (1 - filter - transmit) * rgb (POV-Ray's rule).
+  const float alpha = px[3];
+  const float strokeOpacity = c * opaque;
+  const float newAlpha = strokeOpacity + alpha * (1.0f - strokeOpacity);
+  for (int ch = 0; ch < 3; ++ch) {
+    const float through = 1.0f - c + c * (colour.filter * rgb[ch] + colour.transmit);
+    const float premultiplied = px[ch] * alpha * through + strokeOpacity * rgb[ch];
+    px[ch] = newAlpha > 0.0f ? premultiplied / newAlpha : 0.0f;
+  }
+  px[3] = newAlpha;
+}
+
+void LevelCoverage::blendInto(const RgbaImageView& image, const StrokeColour& level, bool fromBackground,
+                              const BackgroundView& background) const {
   for (std::size_t i : touched_) {
-    const float c = coverage_[i];
-    coverage_[i] = 0.0f;
     float* px = image.pixels + 4 * i;
     StrokeColour colour = level;
     if (fromBackground) {
       const float own[5] = {px[0], px[1], px[2], 0.0f, 1.0f - px[3]};
       colour = layerOver(level, background.rgbft != nullptr ? background.rgbft + 5 * i : own);
     }
-    const float opaque = 1.0f - colour.filter - colour.transmit;
-    const float rgb[3] = {colour.red, colour.green, colour.blue};
-    // Premultiplied: the background shows through by 1 - c + c * (filter * rgb + transmit)
-    // per channel and the stroke adds c * (1 - filter - transmit) * rgb (POV-Ray's rule).
-    const float alpha = px[3];
-    const float strokeOpacity = c * opaque;
-    const float newAlpha = strokeOpacity + alpha * (1.0f - strokeOpacity);
-    for (int ch = 0; ch < 3; ++ch) {
-      const float through = 1.0f - c + c * (colour.filter * rgb[ch] + colour.transmit);
-      const float premultiplied = px[ch] * alpha * through + strokeOpacity * rgb[ch];
-      px[ch] = newAlpha > 0.0f ? premultiplied / newAlpha : 0.0f;
-    }
-    px[3] = newAlpha;
+    blendPixel(px, coverage_[i], colour);
   }
+}
+
+void LevelCoverage::compositeInto(const RgbaImageView& image, const StrokeColour& level, bool fromBackground,
+                                  const BackgroundView& background) {
+  blendInto(image, level, fromBackground, background);
+  for (std::size_t i : touched_) coverage_[i] = 0.0f;
   touched_.clear();
 }
 

@@ -5,7 +5,8 @@
 // traced image the pass draws into.
 //
 // Tracing threads record concurrently (each pixel's centre ray is traced by one thread); the
-// pass runs once, single-threaded, after all of them, so its result does not depend on the
+// pass runs once after all of them, its pen and ink split by rows among threads so that each
+// pixel is computed by one of them from read-only records: its result does not depend on the
 // thread count.
 #ifndef NPR_FRAME_RECORD_H
 #define NPR_FRAME_RECORD_H
@@ -24,6 +25,7 @@
 #include "npr/surface_sample.h"
 #include "npr/threshold_crossings.h"
 #include "npr/world_width.h"
+#include "npr/zeroed_array.h"
 
 namespace npr {
 
@@ -52,6 +54,7 @@ class LevelRecord {
 
   // Pen and ink (styles with needsSurfaces()): the sample of the level surface the pixel shows;
   // a pixel recorded twice keeps the sample of the deeper level, of the nearer one at equal levels.
+  // The pass draws a pixel's sample where its levels were recorded too (record()).
   void recordSurface(int x, int y, const SurfaceSample& sample);
   SurfaceImageView surfaces() const { return SurfaceImageView{surfaces_.empty() ? nullptr : surfaces_.data(), width_, height_}; }
   // World widths (styles with needsPixelScale()): the pixel's size along its centre ray.
@@ -66,10 +69,10 @@ class LevelRecord {
   const MediaStyle* style_;
   int width_, height_, levels_;
   std::vector<std::uint8_t> merged_;
-  std::vector<float> depths_;  // levels_ per pixel
+  ZeroedArray<float> depths_;  // levels_ per pixel, those below merged_ set (the others: +infinity)
   std::vector<float> background_;            // 5 per pixel, only when the style needs it
   std::vector<std::uint8_t> backgroundSet_;  // 1 where background_ was recorded
-  std::vector<SurfaceSample> surfaces_;      // only when the style needs them
+  ZeroedArray<SurfaceSample> surfaces_;      // only when the style needs them (level 0: none)
   std::vector<PixelScale> scales_;           // only when the style needs them (a = NaN: none)
 };
 
@@ -101,8 +104,9 @@ class FrameRecord {
 
   // After all pixels are traced: draws every style's hatching, lines, level outline and strokes
   // (in that order) into the stored image. Returns true when any style has one (the image may
-  // then have changed).
-  bool applyPass();
+  // then have changed). Hatching and lines split their rows among `threads` (the renderer's),
+  // strokes and outlines only their conversions; the picture is the same at any count.
+  bool applyPass(int threads = 1);
   // The rows applyPass changed, first and last (inclusive); -1, -1 when none.
   int changedTop() const { return changedTop_; }
   int changedBottom() const { return changedBottom_; }
@@ -116,10 +120,11 @@ class FrameRecord {
   // Converts the rectangle to RGBA over an opaque picture and over nothing, lets `draw` draw into
   // both, and stores the result (colours, and filter and transmit shrunk by the drawn opacity).
   using Draw = std::function<void(const RgbaImageView& colour, const RgbaImageView& coverage)>;
-  void drawOver(int left, int top, int w, int h, const Draw& draw);
-  bool inkPass(const LevelRecord& record);
+  // The conversions split their rows among `threads`.
+  void drawOver(int left, int top, int w, int h, const Draw& draw, int threads);
+  bool inkPass(const LevelRecord& record, int threads);
   void strokePass(const LevelRecord& record, const StrokeStyle& style, const std::vector<std::uint8_t>& levels,
-                  const std::vector<int>& mergedOf);
+                  const std::vector<int>& mergedOf, int threads);
   std::vector<std::unique_ptr<LevelRecord>> records_;
   std::vector<float> rgbft_;
   int changedTop_ = -1, changedBottom_ = -1;

@@ -17,9 +17,12 @@
 // coverage is the stroke pass's anti-aliased falloff for a line of the block's width at that
 // distance (stroke_raster.h). Where world lines crowd closer than four widths (towards a
 // silhouette, where the planes meet the surface at a glancing angle) they fade out, reaching 0 at
-// two widths apart, instead of filling the pixel grey. Deterministic, per pixel.
+// two widths apart, instead of filling the pixel grey. Deterministic, per pixel, at any thread
+// count.
 #ifndef NPR_HATCHING_H
 #define NPR_HATCHING_H
+
+#include <vector>
 
 #include "npr/ink_lines.h"
 #include "npr/ink_style.h"
@@ -37,6 +40,11 @@ double hatchCoverage(const HatchStyle& style, int tones, const SurfaceSample& s,
 // std::invalid_argument for a bad style (hatchStyleError) or sizes that differ.
 void drawHatching(const HatchStyle& style, int tones, const SurfaceImageView& surfaces, const RgbaImageView& image,
                   int top = 0);
+// The same hatching blended into each of the images (all the surfaces' size), rows split among
+// `threads`: each pixel is computed by one thread from its own sample, so the picture is the
+// same at any thread count.
+void drawHatching(const HatchStyle& style, int tones, const SurfaceImageView& surfaces,
+                  const std::vector<RgbaImageView>& images, int top, int threads);
 
 }  // namespace npr
 

@@ -36,7 +36,9 @@
 // Marked edges are joined cell by cell of the grid of pixel centres: a cell with two marked
 // edges gets a segment between their points, one with three or four a segment from each point
 // to their centroid; pieces shorter than kMinLineLength in all are dropped. Widths: the nearer pixel's size decides a silhouette's world width, the
-// mean of both a suggestive contour's. Deterministic and single-threaded.
+// mean of both a suggestive contour's. Deterministic: with `threads`, bands of rows are marked,
+// joined and drawn each by one thread from read-only samples (npr/row_bands.h), and the lines
+// and pixels are those of one thread, at any thread count.
 #ifndef NPR_INK_LINES_H
 #define NPR_INK_LINES_H
 
@@ -79,18 +81,23 @@ struct InkSegment {
 };
 
 // kappa_r of every pixel averaged with its neighbours on the same surface, row-major.
-std::vector<double> smoothedRadialCurvature(const SurfaceImageView& surfaces);
+std::vector<double> smoothedRadialCurvature(const SurfaceImageView& surfaces, int threads = 1);
 // D_w kappa_r at every pixel from the given kappa_r of every pixel (NaN where it cannot be
 // estimated), row-major.
-std::vector<double> radialCurvatureDerivatives(const SurfaceImageView& surfaces, const std::vector<double>& curvature);
+std::vector<double> radialCurvatureDerivatives(const SurfaceImageView& surfaces, const std::vector<double>& curvature,
+                                               int threads = 1);
 
 // The segments of one lines block. Throws std::invalid_argument for a bad style (lineStyleError)
 // or a view without samples.
-std::vector<InkSegment> findInkLines(const SurfaceImageView& surfaces, const LineStyle& style);
+std::vector<InkSegment> findInkLines(const SurfaceImageView& surfaces, const LineStyle& style, int threads = 1);
 
 // Draws segments, anti-aliased (the stroke pass's coverage, stroke_raster.h), in one colour over
 // the image.
 void drawInkSegments(const std::vector<InkSegment>& segments, const StrokeColour& colour, const RgbaImageView& image);
+// The same coverage blended into each of the images (all of one size), rows split among
+// `threads`. Throws std::invalid_argument for images of different sizes.
+void drawInkSegments(const std::vector<InkSegment>& segments, const StrokeColour& colour,
+                     const std::vector<RgbaImageView>& images, int threads);
 
 }  // namespace npr
 

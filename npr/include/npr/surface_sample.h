@@ -32,7 +32,9 @@ struct Float3 {
 
 struct SurfaceSample {
   static constexpr float kUnknown = std::numeric_limits<float>::quiet_NaN();
-  std::uint8_t level = 0;  // the npr_threshold level whose surface this is (1-based); 0: none
+  // The npr_threshold level whose surface this is (1-based); 0: none, and then the other fields
+  // mean nothing (a frame's record leaves them all-zero: npr/zeroed_array.h).
+  std::uint8_t level = 0;
   std::uint8_t tone = 0;   // the lit tone shown there (1..tones); 0: not lit
   Float3 point;            // where the centre ray first crosses the level (world)
   Float3 normal;           // unit outward normal -grad d / |grad d|; zero on a plateau

@@ -76,14 +76,15 @@ static void Npr_WriteVisiblePoints(ViewData& viewData)
 	}
 }
 
-// After all blocks: strokes, then the rows they changed sent again in strips. With the
-// environment variable HFNPR_STATS set, the pass prints its time on stderr (benchmarks).
-static void Npr_FramePass(ViewData& viewData, TaskQueue&)
+// After all blocks: strokes, then the rows they changed sent again in strips. Pen and ink use
+// as many threads as the render (+WT); the picture does not depend on it. With the environment
+// variable HFNPR_STATS set, the pass prints its time on stderr (benchmarks).
+static void Npr_FramePass(ViewData& viewData, int renderThreads, TaskQueue&)
 {
 	if(!viewData.Npr_Frame)
 		return;
 	const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
-	const bool drew = viewData.Npr_Frame->applyPass();
+	const bool drew = viewData.Npr_Frame->applyPass(renderThreads);
 	if(std::getenv("HFNPR_STATS") != NULL)
 		std::fprintf(stderr, "hfnpr: stroke pass %.3f ms\n",
 		             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
