@@ -29,18 +29,17 @@ struct EdgeMark {
   double worldPerPixel = kNaN;
 };
 
-// Per pixel of the rows [firstRow, firstRow + rows), the marks of its edges to the right and
-// below, for one kind of line.
+// Per pixel of two consecutive rows (y and y + 1: the pixels of one row of cells), the marks of
+// its edges to the right and below, for one kind of line; row y + 2 takes row y's place.
 class EdgeMarks {
  public:
-  EdgeMarks(int width, int firstRow, int rows)
-      : width_(width), firstRow_(firstRow), marks_(std::size_t(width) * std::size_t(rows) * 2) {}
+  explicit EdgeMarks(int width) : width_(width), marks_(std::size_t(width) * 4) {}
   EdgeMark& at(int x, int y, EdgeAxis axis) {
-    return marks_[(std::size_t(y - firstRow_) * std::size_t(width_) + std::size_t(x)) * 2 + (axis == EdgeAxis::Right ? 0 : 1)];
+    return marks_[(std::size_t(y & 1) * std::size_t(width_) + std::size_t(x)) * 2 + (axis == EdgeAxis::Right ? 0 : 1)];
   }
 
  private:
-  int width_, firstRow_;
+  int width_;
   std::vector<EdgeMark> marks_;
 };
 
@@ -220,29 +219,27 @@ StrokePoint markPoint(int x, int y, EdgeAxis axis, const EdgeMark& m) {
 }
 
 // Joins the marks cell by cell of the grid of pixel centres (cell (x, y): pixels x..x+1, y..y+1),
-// for the cells of rows [c0, c1).
-void joinMarks(EdgeMarks& marks, int W, int c0, int c1, const LineStyle& style, InkLineKind kind,
-               std::vector<InkSegment>& out) {
+// for the cells of row y.
+void joinMarks(EdgeMarks& marks, int W, int y, const LineStyle& style, InkLineKind kind, std::vector<InkSegment>& out) {
   struct Point {
     StrokePoint at;
     double width;
   };
-  for (int y = c0; y < c1; ++y)
-    for (int x = 0; x + 1 < W; ++x) {
-      Point points[4];
-      int n = 0;
-      const struct { int x, y; EdgeAxis axis; } edges[4] = {
-          {x, y, EdgeAxis::Right}, {x + 1, y, EdgeAxis::Down}, {x, y + 1, EdgeAxis::Right}, {x, y, EdgeAxis::Down}};
-      for (const auto& e : edges) {
-        const EdgeMark& m = marks.at(e.x, e.y, e.axis);
-        if (m.on) points[n++] = {markPoint(e.x, e.y, e.axis, m), pixelWidth(style.width, style.units, m.worldPerPixel)};
-      }
-      if (n == 2) out.push_back({points[0].at, points[1].at, 0.5 * (points[0].width + points[1].width), kind});
-      if (n < 3) continue;
-      StrokePoint c{0, 0};
-      for (int i = 0; i < n; ++i) c = {c.x + points[i].at.x / n, c.y + points[i].at.y / n};
-      for (int i = 0; i < n; ++i) out.push_back({points[i].at, c, points[i].width, kind});
+  for (int x = 0; x + 1 < W; ++x) {
+    Point points[4];
+    int n = 0;
+    const struct { int x, y; EdgeAxis axis; } edges[4] = {
+        {x, y, EdgeAxis::Right}, {x + 1, y, EdgeAxis::Down}, {x, y + 1, EdgeAxis::Right}, {x, y, EdgeAxis::Down}};
+    for (const auto& e : edges) {
+      const EdgeMark& m = marks.at(e.x, e.y, e.axis);
+      if (m.on) points[n++] = {markPoint(e.x, e.y, e.axis, m), pixelWidth(style.width, style.units, m.worldPerPixel)};
     }
+    if (n == 2) out.push_back({points[0].at, points[1].at, 0.5 * (points[0].width + points[1].width), kind});
+    if (n < 3) continue;
+    StrokePoint c{0, 0};
+    for (int i = 0; i < n; ++i) c = {c.x + points[i].at.x / n, c.y + points[i].at.y / n};
+    for (int i = 0; i < n; ++i) out.push_back({points[i].at, c, points[i].width, kind});
+  }
 }
 
 // Drops the pieces of line (segments joined end to end) shorter than kMinLineLength in all.
@@ -291,13 +288,20 @@ void findLines(const SurfaceImageView& view, const LineStyle& style, InkLineKind
   const int W = view.width, cellRows = view.height - 1;
   std::vector<std::vector<InkSegment>> found(std::size_t(rowBandCount(cellRows, threads)));
   forEachRowBand(0, cellRows, threads, [&](int band, int c0, int c1) {
-    EdgeMarks marks(W, c0, c1 - c0 + 1);  // cells of rows c0..c1-1 join pixel rows c0..c1
-    for (int y = c0; y <= c1; ++y)
+    // Cells of rows c0..c1-1 join pixel rows c0..c1: the marks of a pixel row's edges to the
+    // right, and below where a cell of the band lies there.
+    EdgeMarks marks(W);
+    auto markRow = [&](int y) {
       for (int x = 0; x < W; ++x) {
-        if (x + 1 < W) marks.at(x, y, EdgeAxis::Right) = markOf(x, y, EdgeAxis::Right);
-        if (y < c1) marks.at(x, y, EdgeAxis::Down) = markOf(x, y, EdgeAxis::Down);
+        marks.at(x, y, EdgeAxis::Right) = x + 1 < W ? markOf(x, y, EdgeAxis::Right) : EdgeMark{};
+        marks.at(x, y, EdgeAxis::Down) = y < c1 ? markOf(x, y, EdgeAxis::Down) : EdgeMark{};
       }
-    joinMarks(marks, W, c0, c1, style, kind, found[std::size_t(band)]);
+    };
+    markRow(c0);
+    for (int y = c0; y < c1; ++y) {
+      markRow(y + 1);
+      joinMarks(marks, W, y, style, kind, found[std::size_t(band)]);
+    }
   });
   const std::size_t first = out.size();
   for (const std::vector<InkSegment>& f : found) out.insert(out.end(), f.begin(), f.end());

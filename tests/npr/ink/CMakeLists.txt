@@ -6,6 +6,7 @@ add_executable(npr_ink_tests
   ink_lines_tests.cpp
   hatching_tests.cpp
   ink_pass_tests.cpp
+  pass_threads_tests.cpp
   visible_surface_tests.cpp
   visible_points_tests.cpp)
 target_link_libraries(npr_ink_tests PRIVATE npr GTest::gtest_main)
