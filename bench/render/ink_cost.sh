@@ -10,12 +10,13 @@
 #     it did (target: within the runs' spread).
 # Each render runs REPEAT times, the renders of a comparison alternating so that a slow spell of
 # a shared machine slows both alike; the fastest run counts (load only ever adds time). Times:
-# POV-Ray's trace phase, as its CPU seconds (all threads) and as its "Trace Time" (wall), each
+# POV-Ray's trace phase, as its "Trace Time" (wall) and as its CPU seconds (all threads), each
 # plus the frame pass that draws lines and hatching after tracing (HFNPR_STATS's "stroke pass",
-# single-threaded; POV-Ray's trace figures leave it out), and the wall time of the whole command
-# as a user runs it (parsing and reading the volume included). The targets are judged on the
-# CPU seconds: on a machine shared with other work the wall times of one render vary by a
-# quarter or more, its CPU time by a few percent.
+# on as many threads as the render: its wall time added to the trace time, its CPU time to the
+# CPU seconds; POV-Ray's trace figures leave it out), and the wall time of the whole command as a
+# user runs it (parsing and reading the volume included). The targets are judged on the trace time, the issue's
+# metric; the CPU seconds are shown beside it because on a machine shared with other work the
+# wall times of one render vary by a quarter or more, its CPU time by a few percent.
 #
 #   ink_cost.sh POVRAY VOLUMES_DIR [--size WxH] [--repeat N] [--before POVRAY] [--into FILE]
 #
@@ -44,7 +45,8 @@ work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 command_line="bench/render/ink_cost.sh POVRAY VOLUMES --size $size --repeat $repeat${before:+ --before POVRAY_BEFORE}"
 
 # once NAME BINARY SCENE [options]: "CPU_S TRACE_S WALL_S" of one run (the image in NAME.png),
-# CPU_S and TRACE_S with the frame pass's time added
+# CPU_S with the frame pass's CPU time added (its wall time from a build that does not print
+# it), TRACE_S with its wall time
 once() {
   local name=$1 binary=$2 scene=$3; shift 3
   local t0 t1
@@ -53,11 +55,13 @@ once() {
     >"$work/$name.log" 2>&1 || { tail -n 20 "$work/$name.log" >&2; exit 1; }
   t1=$(date +%s.%N)
   tr '\r' '\n' <"$work/$name.log" >"$work/$name.txt"
-  local cpu trace pass
+  local cpu trace pass pass_cpu
   cpu=$(sed -n '/Trace Time:/,$ s/.*with \([0-9.]*\) CPU-seconds total.*/\1/p' "$work/$name.txt" | head -n 1)
   trace=$(sed -n 's/.*Trace Time:.*(\([0-9.]*\) seconds).*/\1/p' "$work/$name.txt" | tail -n 1)
   pass=$(sed -n 's/.*hfnpr: stroke pass \([0-9.]*\) ms.*/\1/p' "$work/$name.txt" | tail -n 1)
-  awk -v c="$cpu" -v t="$trace" -v p="${pass:-0}" -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f %.3f %.3f\n", c + p / 1000, t + p / 1000, b - a }'
+  pass_cpu=$(sed -n 's/.*hfnpr: stroke pass [0-9.]* ms (\([0-9.]*\) ms CPU).*/\1/p' "$work/$name.txt" | tail -n 1)
+  awk -v c="$cpu" -v t="$trace" -v p="${pass:-0}" -v pc="${pass_cpu:-${pass:-0}}" -v a="$t0" -v b="$t1" \
+    'BEGIN { printf "%.3f %.3f %.3f\n", c + pc / 1000, t + p / 1000, b - a }'
 }
 declare -A cpu trace wall
 least() { awk -v a="$1" -v b="$2" 'BEGIN { print (a == "" || b < a) ? b : a }'; }
@@ -93,7 +97,7 @@ row() {
   awk -v l="$label" -v c="${cpu[$name]}" -v t="${trace[$name]}" -v s="${wall[$name]}" -v bc="$bc" -v bt="$bt" -v bs="$bs" \
       -v bl="$5" -v target="$target" 'BEGIN {
     if (bc == "") { printf "| %s | | %.3f | | %.3f | | %.3f | |\n", l, c, t, s; exit 0 }
-    r = c / bc; verdict = target == "" ? "" : (r <= target ? "<= " target ": met" : "<= " target ": MISSED")
+    r = t / bt; verdict = target == "" ? "" : (r <= target ? "<= " target ": met" : "<= " target ": MISSED")
     printf "| %s | %s | %.3f | %.2f | %.3f | %.2f | %.3f | %.2f | %s |\n", l, bl, c, r, t, t / bt, s, s / bs, verdict
     exit (target != "" && r > target) ? 1 : 0 }' || failed=1
 }
@@ -105,9 +109,9 @@ section=$(
   echo "2 threads, the fastest of $repeat alternating runs of each. CPU: the CPU seconds of POV-Ray's trace"
   echo "phase plus the frame pass that draws lines and hatching after it; trace: its Trace Time plus that"
   echo "pass; wall: the whole command (parse, volume). Ratios against the baseline of the same run; the"
-  echo "targets are judged on the CPU seconds (steady on a shared machine, where wall times are not)."
+  echo "targets are judged on the trace time (the CPU seconds, steadier on a shared machine, beside it)."
   echo
-  echo "| render | baseline | CPU s | ratio | trace s | ratio | wall s | ratio | target |"
+  echo "| render | baseline | CPU s | ratio | trace s | ratio | wall s | ratio | target (trace) |"
   echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
   row "plain cartoon (steam_threshold.pov)" plain "" "" ""
   row "silhouettes and suggestive contours" lines plain 1.5 "plain cartoon"

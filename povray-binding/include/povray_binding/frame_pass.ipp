@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <memory>
 #include <vector>
 
@@ -84,10 +85,12 @@ static void Npr_FramePass(ViewData& viewData, int renderThreads, TaskQueue&)
 	if(!viewData.Npr_Frame)
 		return;
 	const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+	const std::clock_t cpuStart = std::clock(); // the process's CPU time: the pass's threads, once tracing is done
 	const bool drew = viewData.Npr_Frame->applyPass(renderThreads);
 	if(std::getenv("HFNPR_STATS") != NULL)
-		std::fprintf(stderr, "hfnpr: stroke pass %.3f ms\n",
-		             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+		std::fprintf(stderr, "hfnpr: stroke pass %.3f ms (%.3f ms CPU)\n",
+		             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count(),
+		             1000.0 * double(std::clock() - cpuStart) / CLOCKS_PER_SEC);
 	Npr_WriteVisiblePoints(viewData);
 	if(!drew)
 		return;
