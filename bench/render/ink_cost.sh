@@ -98,7 +98,7 @@ row() {
       -v bl="$5" -v target="$target" 'BEGIN {
     if (bc == "") { printf "| %s | | %.3f | | %.3f | | %.3f | |\n", l, c, t, s; exit 0 }
     r = t / bt; verdict = target == "" ? "" : (r <= target ? "<= " target ": met" : "<= " target ": MISSED")
-    printf "| %s | %s | %.3f | %.2f | %.3f | %.2f | %.3f | %.2f | %s |\n", l, bl, c, r, t, t / bt, s, s / bs, verdict
+    printf "| %s | %s | %.3f | %.2f | %.3f | %.2f | %.3f | %.2f | %s |\n", l, bl, c, c / bc, t, r, s, s / bs, verdict
     exit (target != "" && r > target) ? 1 : 0 }' || failed=1
 }
 section=$(
