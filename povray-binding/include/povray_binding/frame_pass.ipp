@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <memory>
 #include <vector>
 
@@ -76,17 +77,20 @@ static void Npr_WriteVisiblePoints(ViewData& viewData)
 	}
 }
 
-// After all blocks: strokes, then the rows they changed sent again in strips. With the
-// environment variable HFNPR_STATS set, the pass prints its time on stderr (benchmarks).
-static void Npr_FramePass(ViewData& viewData, TaskQueue&)
+// After all blocks: strokes, then the rows they changed sent again in strips. Pen and ink use
+// as many threads as the render (+WT); the picture does not depend on it. With the environment
+// variable HFNPR_STATS set, the pass prints its time on stderr (benchmarks).
+static void Npr_FramePass(ViewData& viewData, int renderThreads, TaskQueue&)
 {
 	if(!viewData.Npr_Frame)
 		return;
 	const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
-	const bool drew = viewData.Npr_Frame->applyPass();
+	const std::clock_t cpuStart = std::clock(); // the process's CPU time: the pass's threads, once tracing is done
+	const bool drew = viewData.Npr_Frame->applyPass(renderThreads);
 	if(std::getenv("HFNPR_STATS") != NULL)
-		std::fprintf(stderr, "hfnpr: stroke pass %.3f ms\n",
-		             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+		std::fprintf(stderr, "hfnpr: stroke pass %.3f ms (%.3f ms CPU)\n",
+		             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count(),
+		             1000.0 * double(std::clock() - cpuStart) / CLOCKS_PER_SEC);
 	Npr_WriteVisiblePoints(viewData);
 	if(!drew)
 		return;
