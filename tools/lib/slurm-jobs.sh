@@ -82,23 +82,31 @@ slurm_final_state() {
   echo "${s:-unknown}"
 }
 
-# slurm_wait PROGRESS_FUNCTION JOB...: polls until no task of JOB... is pending or running,
-# printing PROGRESS_FUNCTION's line (given the tasks' states on stdin) whenever it changes.
+# slurm_wait PROGRESS_FUNCTION FINAL_JOB JOB...: polls until no task of FINAL_JOB or JOB... is
+# pending or running, printing PROGRESS_FUNCTION's line (given the tasks' states on stdin)
+# whenever it changes. FINAL_JOB runs after the others (the assembly or report job): it is
+# usually short, so while it is all that is left the queue is read every 0.1 s for up to 10 s
+# (the end is noticed when it happens), else every 0.5 s (a light load on the controller).
 slurm_wait() {
   # (Its locals have names of their own: the progress function sees the caller's variables.)
-  local _progress=$1; shift
-  local _line _shown="" _states _failures=0
+  local _progress=$1 _final=$2; shift
+  local _line _shown="" _tasks _states _failures=0 _fast=0
   while true; do
-    if ! _states=$(squeue -h -r -j "$(IFS=,; echo "$*")" -o '%T' 2>&1); then
+    if ! _tasks=$(squeue -h -r -j "$(IFS=,; echo "$*")" -o '%i %T' 2>&1); then
       _failures=$((_failures + 1))
-      [ $_failures -lt 60 ] || { echo "cannot reach the Slurm controller: $_states" >&2; return 1; }
+      [ $_failures -lt 60 ] || { echo "cannot reach the Slurm controller: $_tasks" >&2; return 1; }
       sleep 1; continue
     fi
     _failures=0
+    _states=$(awk '{ print $2 }' <<<"$_tasks")
     _line=$("$_progress" <<<"$_states")
     [ "$_line" = "$_shown" ] || { echo "$_line"; _shown=$_line; }
     grep -qvE '^(COMPLETED|FAILED|CANCELLED|TIMEOUT|NODE_FAIL|OUT_OF_MEMORY|BOOT_FAIL|DEADLINE|PREEMPTED|)$' <<<"$_states" || return 0
-    sleep 0.5
+    if [ $_fast -lt 100 ] && awk -v f="$_final" '$1 != f { exit 1 }' <<<"$_tasks"; then
+      _fast=$((_fast + 1)); sleep 0.1
+    else
+      sleep 0.5
+    fi
   done
 }
 

@@ -93,7 +93,7 @@ submit_series() {
   say "report job $report_job after $array_job; logs in $slurm_dir"
   echo "voxelize-series: jobs $array_job $report_job"
   [ "$wait_jobs" = 1 ] || return 0
-  slurm_wait keys_progress "$array_job" "$report_job" || return 1
+  slurm_wait keys_progress "$report_job" "$array_job" || return 1
   cat "$slurm_dir/$stem-report-$report_job.out" 2>/dev/null
   [ "$(slurm_final_state "$report_job")" = COMPLETED ]
 }
