@@ -85,14 +85,16 @@ case $check in
     ;;
   resume)
     # A second submission while the first is queued adds nothing; after it, a submission
-    # queues only the frames that are missing.
-    "$rf" --povray "$POVRAY" --out frames --frames 4 --slurm --max-running 1 tiny.pov +W40 +H30 >first.out 2>&1 ||
+    # queues only the frames that are missing. (The first is held, through --slurm-args, until
+    # the second has looked: every frame is still queued then, however loaded the machine.)
+    "$rf" --povray "$POVRAY" --out frames --frames 4 --slurm --slurm-args "--hold" tiny.pov +W40 +H30 >first.out 2>&1 ||
       { cat first.out; fail "the first submission failed"; }
     "$rf" --povray "$POVRAY" --out frames --frames 4 --slurm tiny.pov +W40 +H30 >second.out 2>&1 ||
       { cat second.out; fail "the second submission failed"; }
     cat second.out
     ! grep -q 'queued frame(s)' second.out || fail "the second submission queued frames again"
-    grep -Eq 'frames [0-9,-]+ are queued already' second.out || fail "the second submission does not see the queued frames"
+    grep -q 'frames 1-4 are queued already' second.out || fail "the second submission does not see the queued frames"
+    scontrol release $(job_ids first.out | tr ' ' ',') || fail "the held jobs of the first submission were not released"
     wait_jobs $(job_ids first.out)
     [ "$(parses_of 1)" = 2 ] || fail "frame 1 was parsed $(parses_of 1) times (its check, its render)"
     for k in 2 3 4; do [ "$(parses_of $k)" = 1 ] || fail "frame $k was rendered $(parses_of $k) times"; done
