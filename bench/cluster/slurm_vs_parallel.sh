@@ -41,6 +41,18 @@ for ((i = 1; i <= repeat; i++)); do
   parallel_best=$(best "$parallel_best" "$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')")
   slurm_best=$(best "$slurm_best" "$(awk -v a="$t1" -v b="$t2" 'BEGIN { print b - a }')")
 done
+# Slurm's own delay from a submission to its job's start: an empty job, best of REPEAT. The
+# controller starts a batch job at its next scheduling pass (its background loop runs about once
+# a second), not when it is submitted; every Slurm run above pays it once, for its array.
+start_best=""
+for ((i = 1; i <= repeat; i++)); do
+  rm -f started
+  t0=$(now)
+  job=$(sbatch --parsable -o /dev/null --wrap "date +%s.%N > $work/started")
+  while [ ! -s started ] && squeue -h -j "$job" 2>/dev/null | grep -q .; do sleep 0.02; done
+  [ -s started ] || { echo "slurm_vs_parallel: the empty job $job did not run" >&2; exit 1; }
+  start_best=$(best "$start_best" "$(awk -v a="$t0" -v b="$(cat started)" 'BEGIN { print b - a }')")
+done
 echo "### Frames over Slurm against GNU parallel (8-frame camera turn, 320x240)"
 echo
 echo '```sh'
@@ -52,5 +64,7 @@ echo "The one-node cluster of tools/local-slurm on the benchmark's machine ($(np
 echo
 echo "| how | wall time |"
 echo "| --- | --- |"
-awk -v p="$parallel_best" -v s="$slurm_best" 'BEGIN {
-  printf "| GNU parallel -j2 | %.2f s |\n| Slurm job array, --max-running 2 | %.2f s |\n| ratio Slurm / parallel (target <= 1.3) | %.2f |\n", p, s, s / p }'
+awk -v p="$parallel_best" -v s="$slurm_best" -v d="$start_best" 'BEGIN {
+  printf "| GNU parallel -j2 | %.2f s |\n| Slurm job array, --max-running 2 | %.2f s |\n| ratio Slurm / parallel (target <= 1.3) | %.2f |\n", p, s, s / p
+  printf "| Slurm'"'"'s own start delay: sbatch of an empty job to its first line (best of '"$repeat"') | %.2f s |\n", d
+  printf "| ratio with that delay taken away | %.2f |\n", (s - d) / p }'
