@@ -28,28 +28,41 @@ namespace {
 
 constexpr double kPiOriginal = 3.141592;  // fn's degrees-to-radians constant
 constexpr double kRd = kPiOriginal / 180.0;
-constexpr double kTwoPi = 6.283185307179586;
 // The closed form's error: well below 1e-9 of the field's scale in the tests against
 // quadrature (tests/hfvox/lib/convolution_test.cpp), also far away.
 constexpr double kArcRelError = 1e-8;
 
+// |(a, b, c)| as std::hypot gives it, without its cost where the squares can neither overflow
+// nor lose precision to underflow; the few ulps of the sum are within the distances' margins.
+double norm3(double a, double b, double c) {
+  const double s = a * a + b * b + c * c;
+  if (s > 1e-280 && s < 1e280) return std::sqrt(s);
+  return std::hypot(std::hypot(a, b), c);
+}
+
+// An arc in its own frame: ar (cos t, sin t, 0) for t in [0, th], 0 <= th <= pi, with
+// c = cos th and s = sin th (computed once for all the distances to it).
+struct LocalArc {
+  double ar, th, c, s;
+};
+
 // The smallest and largest distance from q (in the arc's frame) to the arc r (cos t, sin t, 0),
-// t in [0, th], 0 <= th <= pi.
-void arc_distances(const double* q_in, double r, double th, double* near, double* far) {
-  // r < 0 puts the arc on the opposite side: reflect q instead.
+// t in [0, th] (r < 0 puts the arc on the opposite side: q is reflected instead).
+void arc_distances(const double* q_in, double r, const LocalArc& arc, double* near, double* far) {
   const double q[3] = {r < 0 ? -q_in[0] : q_in[0], r < 0 ? -q_in[1] : q_in[1], q_in[2]};
-  const double ar = std::fabs(r);
-  const double rho = std::hypot(q[0], q[1]);
-  *far = std::hypot(rho + ar, q[2]) * (1 + 1e-12);
-  double phi = std::atan2(q[1], q[0]);
-  if (phi < 0) phi += kTwoPi;
-  constexpr double kMargin = 1e-9;  // near the ends count the circle's distance (a lower bound)
+  const double ar = arc.ar;
+  const double rho = norm3(q[0], q[1], 0.0);
+  *far = norm3(rho + ar, q[2], 0.0) * (1 + 1e-12);
+  // The circle's nearest point to q lies on the arc when q's direction is within the arc's
+  // angle (th <= pi: on the left of t = 0 and on the right of t = th); near the ends, within a
+  // margin, the circle's distance is taken (a lower bound of the arc's).
+  const double margin = 1e-9 * rho;
+  const bool within = q[1] >= -margin && q[0] * arc.s - q[1] * arc.c >= -margin;
   double d;
-  if (rho == 0 || phi <= th + kMargin || phi >= kTwoPi - kMargin) {
-    d = std::hypot(rho - ar, q[2]);
-  } else {
-    auto dist = [&](double t) { return std::hypot(std::hypot(q[0] - ar * std::cos(t), q[1] - ar * std::sin(t)), q[2]); };
-    d = std::min(dist(0.0), dist(th));
+  if (rho == 0 || within) {
+    d = norm3(rho - ar, q[2], 0.0);
+  } else {  // an end is nearest
+    d = std::min(norm3(q[0] - ar, q[1], q[2]), norm3(q[0] - ar * arc.c, q[1] - ar * arc.s, q[2]));
   }
   *near = d * (1 - 1e-12);
 }
@@ -80,17 +93,22 @@ double add_arc_parts(const IntervalRef* args, int k, const BoxCentre& box, Field
   // seen from q turned by -j th/8 about the arc's axis.
   auto add_part = [&](const double* q, double th) {
     double near, far;
-    arc_distances(q, r, th, &near, &far);
+    arc_distances(q, r, {std::fabs(r), th, std::cos(th), std::sin(th)}, &near, &far);
     const int pieces = near - radius < 3 * std::fabs(r) ? 8 : 1;
     if (pieces == 1) {
       bound->add(th, s, std::max(0.0, near - radius), far + radius);
       return;
     }
     const double step = th / pieces;
+    const LocalArc piece{std::fabs(r), step, std::cos(step), std::sin(step)};
+    double turned[3] = {q[0], q[1], q[2]};
     for (int j = 0; j < pieces; ++j) {
-      const double c = std::cos(-j * step), sn = std::sin(-j * step);
-      const double turned[3] = {c * q[0] - sn * q[1], sn * q[0] + c * q[1], q[2]};
-      arc_distances(turned, r, step, &near, &far);
+      if (j > 0) {  // turned by -step once more (the rounding of 8 turns is within the margins)
+        const double x = turned[0], y = turned[1];
+        turned[0] = piece.c * x + piece.s * y;
+        turned[1] = -piece.s * x + piece.c * y;
+      }
+      arc_distances(turned, r, piece, &near, &far);
       bound->add(step, s, std::max(0.0, near - radius - 1e-12 * (std::fabs(r) + radius)),
                  far + radius + 1e-12 * (std::fabs(r) + radius));
     }
