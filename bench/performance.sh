@@ -106,7 +106,7 @@ section direct "Drawing the function itself" \
   "The steam cartoon traced from steam.hf itself against the same cartoon of its 200³ float DF3, and against voxelizing at 400³ and rendering that." \
   bench/render/direct_vs_voxels.sh "$povray" "$hfvox" "$volumes" "$build/tests/bin/imgcmp"
 section two_threads "Two threads against one" \
-  "The long voxelize jobs (the steam at 1000³ to OpenVDB and to a float DF3, at 2000³ to OpenVDB: wall time as a user waits, CPU time and page faults) and the renders (trace time, and the single-threaded stroke pass), one thread and two alternating." \
+  "The long voxelize jobs (the steam at 1000³ to OpenVDB and to a float DF3, at 2000³ to OpenVDB: wall time as a user waits, CPU time and page faults) and the renders (trace time, and the stroke pass after it), one thread and two alternating; cores busy is CPU time over wall time." \
   bench/two_threads.sh "$povray" "$hfvox" "$volumes" $repeat
 section render_command "One command: hfvox render" \
   "\`hfvox render models/steam.hf\` at 640×480 end to end against POV-Ray rendering the scene it wrote by hand; its start-up overhead; \`hfvox info --bounds\` of the steam." \

@@ -16,16 +16,20 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 work=$(mktemp -d /tmp/hfvox-two.XXXXXX); trap 'rm -rf "$work"' EXIT
 fastest() { printf '%s\n' "$@" | sort -g | head -n 1; }
 
-# voxelize RES FORMAT THREADS: sets wall, cpu (seconds), faults
+# voxelize RES FORMAT THREADS: sets wall, cpu (seconds), faults, and tail: the wall time outside
+# the sampling itself (its seconds, from hfvox's summary line): start-up, what is written after
+# the last sample (the rest of the file, an OpenVDB tree) and the file's fsync
 voxelize() {
-  local t0 t1
+  local t0 t1 sampling
   t0=$EPOCHREALTIME
   /usr/bin/time -f "%U %S %R" -o "$work/time" "$hfvox" voxelize "$here/models/steam.hf" -o "$work/v.$2" \
     --res "$1" --bbox -8,-8,-8,8,8,8 --range 0,0.25 --format "$( [ "$2" = vdb ] && echo vdb || echo df3-float)" \
-    --threads "$3" --quiet
+    --threads "$3" >"$work/vlog" 2>&1 || { cat "$work/vlog" >&2; exit 1; }
   t1=$EPOCHREALTIME
   rm -f "$work/v.$2"
   wall=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f", b - a }')
+  sampling=$(sed -n 's/.* voxels of .* in \([0-9.]*\) s (.*/\1/p' "$work/vlog" | tail -n 1)
+  tail=$(awk -v w="$wall" -v s="${sampling:-0}" 'BEGIN { printf "%.3f", w - s }')
   read -r u s faults <"$work/time"
   cpu=$(awk -v u="$u" -v s="$s" 'BEGIN { printf "%.2f", u + s }')
 }
@@ -44,21 +48,22 @@ echo
 echo "\`bench/two_threads.sh build/bin/povray build/bin/hfvox build/volumes $repeat $big $huge\`"
 echo "(fastest of $repeat runs, one thread and two in turn; $(nproc) cores; $(uptime | sed 's/.*load average: /load average before: /'))"
 echo
-echo "| job | one thread | two threads | ratio | CPU, one thread | CPU, two threads | page faults, one / two |"
-echo "| --- | --- | --- | --- | --- | --- | --- |"
+echo "| job | one thread | two threads | ratio | CPU, one thread | CPU, two threads | cores busy, one / two | outside sampling, one / two | page faults, one / two |"
+echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
 for job in "$big vdb" "$big df3" "$huge vdb"; do
   read -r res format <<<"$job"
-  w1=() w2=() c1=() c2=() f1=() f2=()
+  w1=() w2=() c1=() c2=() f1=() f2=() l1=() l2=()
   for _ in $(seq "$repeat"); do
-    voxelize "$res" "$format" 1; w1+=("$wall") c1+=("$cpu") f1+=("$faults")
-    voxelize "$res" "$format" 2; w2+=("$wall") c2+=("$cpu") f2+=("$faults")
+    voxelize "$res" "$format" 1; w1+=("$wall") c1+=("$cpu") f1+=("$faults") l1+=("$tail")
+    voxelize "$res" "$format" 2; w2+=("$wall") c2+=("$cpu") f2+=("$faults") l2+=("$tail")
   done
   a=$(fastest "${w1[@]}") b=$(fastest "${w2[@]}")
   awk -v r="$res" -v f="$format" -v a="$a" -v b="$b" -v c1="$(fastest "${c1[@]}")" -v c2="$(fastest "${c2[@]}")" \
-      -v f1="$(fastest "${f1[@]}")" -v f2="$(fastest "${f2[@]}")" 'BEGIN {
+      -v f1="$(fastest "${f1[@]}")" -v f2="$(fastest "${f2[@]}")" \
+      -v l1="$(fastest "${l1[@]}")" -v l2="$(fastest "${l2[@]}")" 'BEGIN {
     name = f == "vdb" ? "VDB" : "float DF3"
-    printf "| `hfvox voxelize` steam %d³ to %s (wall) | %.2f s | %.2f s | %.2f× | %.2f s | %.2f s | %d / %d |\n",
-      r, name, a, b, a / b, c1, c2, f1, f2 }'
+    printf "| `hfvox voxelize` steam %d³ to %s (wall) | %.2f s | %.2f s | %.2f× | %.2f s | %.2f s | %.2f / %.2f | %.2f s / %.2f s | %d / %d |\n",
+      r, name, a, b, a / b, c1, c2, c1 / a, c2 / b, l1, l2, f1, f2 }'
 done
 for job in "steam_direct.pov 640 480 the direct steam cartoon" "steam_threshold.pov 1920 1080 the 200³ DF3 cartoon" \
            "steam_strokes.pov 640 480 the steam strokes"; do
@@ -70,11 +75,18 @@ for job in "steam_direct.pov 640 480 the direct steam cartoon" "steam_threshold.
   done
   a=$(fastest "${t1[@]}") b=$(fastest "${t2[@]}")
   awk -v n="$what" -v w="$w" -v h="$h" -v a="$a" -v b="$b" 'BEGIN {
-    printf "| %s at %dx%d (trace) | %.2f s | %.2f s | %.2f× | | | |\n", n, w, h, a, b, a / b }'
+    printf "| %s at %dx%d (trace) | %.2f s | %.2f s | %.2f× | | | | | |\n", n, w, h, a, b, a / b }'
   if [ "${p1[0]}" != - ]; then
     awk -v a="$(fastest "${p1[@]}")" -v b="$(fastest "${p2[@]}")" 'BEGIN {
-      printf "| its stroke pass (one thread by design, after the trace) | %.1f ms | %.1f ms | %.2f× | | | |\n", a, b, a / b }'
+      printf "| its stroke pass (after the trace) | %.1f ms | %.1f ms | %.2f× | | | | | |\n", a, b, a / b }'
   fi
 done
+echo
+echo "Cores busy is the CPU time over the wall time. With --threads 1 the volume's writer (the calling"
+echo "thread: composing planes, and the kernel's copy of them into the file) already runs beside the"
+echo "one worker, on the other core; so one thread is more than one core, and two threads can gain"
+echo "at most what that leaves. Outside sampling: the wall time minus the sampling's own seconds"
+echo "(hfvox's summary line), that is start-up, what is written after the last sample (the rest of"
+echo "a DF3, an OpenVDB tree) and the file's fsync: time in which at most one thread has work."
 echo
 echo "Targets: each voxelize at least 1.8× (1.7× where memory bandwidth is shown to be the limit); renders 1.9× or better."
