@@ -152,5 +152,41 @@ TEST(Optimizer, AScalarFirstAssignedInALoopThatNeverRunsIsZeroAfterIt) {
   EXPECT_EQ(run(src, {{2, 0, 0}})[0].values[0], 2.0);
 }
 
+TEST(Optimizer, ALoopAbandonedAtCompileTimeGivesTheValuesAndErrorsOfTheSameLoopAtRunTime) {
+  // Found by fuzz_evaluate. Run at compile time, the loop's first iteration compiles the
+  // library call in the condition (an instruction for run time), then finds u[0] out of range
+  // inside the else branch, whose scope is still open when the attempt is dropped. The loop
+  // compiled after must not reuse the dropped attempt's instructions.
+  const char* src =
+      "my_model(x[3], a[2], s[2]) {\n"
+      "  array u[3], w[4];\n"
+      "  t1 = 0; t2 = 0; t3 = 0;\n"
+      "  u = [0, 0, 0];\n"
+      "  w = [0, 0, 0, 0.5];\n"
+      "  t1 = w[4];\n"
+      "  while (t2 < 14) loop\n"
+      "    if (hfdint(sinh(t2), (t1 | w[3]), (~a[1]), (a[1] ^ a[1])) = ((t2 ^ a[1]) ^ (a[1] / (-1.5)))) then\n"
+      "      t2 = (((w[1] - 0.5) + hfa_pulse((-1542.015625), 0, 0)) + x[1]);\n"
+      "      t1 = (cosh((-9252.996643066406)) & t1);\n"
+      "    else\n"
+      "      s[2] = min((cosh(1e+20) \\ t3), atan2(a[1], 17103.999298095703));\n"
+      "      u[(-t1 + 0.5)] = x[2];\n"
+      "    endif;\n"
+      "    t2 = t2 + 1;\n"
+      "  endloop;\n"
+      "  my_model = x[1] + t1 + t2;\n"
+      "}\n";
+  // The same loop kept for run time by an end that depends on the point (dead code, such as
+  // the store into u, is dropped as in any optimized tape, with its errors).
+  std::string kept = src;
+  kept.replace(kept.find("t2 < 14"), 7, "t2 < 14 + 0 * x[3]");
+  const std::vector<std::vector<double>> pts = {{2, 0.5, 0}, {-1, 3, 0}, {20, 1, 1}};
+  const auto folded = run(src, pts), looped = run(kept, pts);
+  for (size_t i = 0; i < pts.size(); ++i) {
+    EXPECT_EQ(folded[i].values, looped[i].values) << "point " << i;
+    EXPECT_EQ(folded[i].errors, looped[i].errors) << "point " << i;
+  }
+}
+
 }  // namespace
 }  // namespace hfvox::test

@@ -4,6 +4,8 @@
 #include <cstring>
 #include <map>
 #include <set>
+#include <stdexcept>
+#include <string>
 
 #include "tape/kernels.h"
 
@@ -287,6 +289,15 @@ Builder::LiveRanges Builder::live_ranges(const std::vector<int>& outputs) const 
     for (int r : in.outs)
       if (def[r] < 0) def[r] = i;
   }
+  // Every register read is a constant, an input or written somewhere: a tape that reads one
+  // nothing writes is the builder's own bug, refused here rather than run on garbage.
+  auto defined = [&](int r) { return def[r] >= 0 || const_of_[r].has_value() || input_of_[r] >= 0; };
+  for (const Instr& in : code_)
+    for_each_read(in, [&](int r) {
+      if (!defined(r)) throw std::logic_error("compile: internal error: register " + std::to_string(r) + " is read but never written");
+    });
+  for (int r : outputs)
+    if (!defined(r)) throw std::logic_error("compile: internal error: output register " + std::to_string(r) + " is never written");
   for (int r : outputs) last[r] = LiveRanges::kForever;
   for (const LoopInfo& l : loops_) {
     auto t = label_pos.find(l.top_label), e = label_pos.find(l.exit_label);

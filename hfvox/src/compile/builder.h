@@ -55,15 +55,18 @@ class Builder {
   Tape finish(const std::vector<int>& outputs);
 
   // Where the tape is now, and a way back to it: what was emitted after the mark is dropped
-  // (with the loops it added). For an attempt that may fail (a loop run at compile time); the
-  // attempt's common subexpressions must live in a scope of its own, popped before rewinding.
+  // (with the loops it added). For an attempt that may fail (a loop run at compile time), whose
+  // instructions must be emitted in a scope opened after the mark.
   struct Mark {
-    std::size_t code, loops;
+    std::size_t code, loops, scopes;
   };
-  Mark mark() const { return {code_.size(), loops_.size()}; }
+  Mark mark() const { return {code_.size(), loops_.size(), scopes_.size()}; }
+  // Also drops the scopes opened since the mark (an error may have left some open), and with
+  // them every common subexpression of the dropped instructions.
   void rewind(const Mark& m) {
     code_.resize(m.code);
     loops_.resize(m.loops);
+    scopes_.resize(m.scopes);
   }
 
   int emitted_count() const;  // instructions so far, without labels

@@ -325,22 +325,23 @@ class Compiler {
     if (guard >= 0 || !B_.optimizing()) return false;
     const Builder::Mark mark = B_.mark();
     const std::int64_t steps = steps_at_compile_time_;
-    const std::size_t warnings = warnings_.size();
+    const std::size_t warnings = warnings_.size(), objects = stack_.size();
     Env run = env;
     bool folded = false;
-    B_.push_scope();
+    B_.push_scope();  // the attempt's common subexpressions, dropped with it
     try {
       folded = fold_loop(s, run, mark);
     } catch (const CompileError&) {
       folded = false;  // e.g. an index out of range: left to run time, where it is counted per point
     }
-    B_.pop_scope();
-    if (!folded) {
+    if (!folded) {  // as if never tried (an error may have left scopes and inlined objects open)
       B_.rewind(mark);
+      stack_.resize(objects);
       steps_at_compile_time_ = steps;
       warnings_.resize(warnings);
       return false;
     }
+    B_.pop_scope();
     env = std::move(run);
     return true;
   }
@@ -356,8 +357,11 @@ class Compiler {
       if (!c || B_.code_size() != mark.code) return false;
       if (*c == 0.0) return true;
       if (++steps_at_compile_time_ > max_steps_ || fold_work_ > kFoldWork) return false;
+      const Env before = env;
       statements(s.body, env, -1);
       if (B_.code_size() != mark.code) return false;
+      // Nothing changed: it would run to the step limit; left to run time, which says so.
+      if (env.scalars == before.scalars && env.arrays == before.arrays) return false;
     }
   }
 
@@ -668,7 +672,7 @@ class Compiler {
   // Expressions compiled so far; loops stop running at compile time past kFoldWork (a bound on
   // the compile's time, whatever the loops; the rest run at run time as usual).
   std::int64_t fold_work_ = 0;
-  static constexpr std::int64_t kFoldWork = 2'000'000;
+  static constexpr std::int64_t kFoldWork = 50'000;
   std::vector<const ObjectDef*> stack_;
 };
 
