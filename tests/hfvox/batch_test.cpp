@@ -1,6 +1,7 @@
 // A point's results never depend on the batch it is evaluated in, nor on the thread.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <random>
 #include <thread>
@@ -76,6 +77,24 @@ TEST(Batches, EveryPointGetsTheSameResultAloneAsInAnyBatch) {
   }
   EXPECT_GT(errors, 0);  // the test covers error lanes too
   EXPECT_LT(errors, 1000);
+}
+
+TEST(Batches, ASineCosineAndTangentDoNotDependOnAHugeArgumentBesideItInTheBatch) {
+  // SLEEF reduces both lanes of a pair the same way, its slowest way when one is huge, which
+  // changed the other's last bits (found by fuzz_evaluate: sin of 1.1e12 beside 1e300).
+  const std::string src = model_with("my_model = sin(x[1]) + 2 * cos(x[1]) + 4 * tan(x[1]);");
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> exponent(-3, 20), unit(0, 1);
+  auto any = [&] { return std::pow(10.0, exponent(rng)) * (unit(rng) < 0.5 ? -1 : 1); };
+  std::vector<std::vector<double>> batch;
+  for (int i = 0; i < 2000; ++i) batch.push_back({any(), 0, 0});
+  for (double huge : {1e15, 1e300}) batch.insert(batch.begin() + 1, {huge, 0, 0});  // beside the first points
+  const auto together = run(src, batch);
+  for (size_t i = 0; i < batch.size(); ++i) {
+    const Point alone = run(src, {batch[i]})[0];
+    ASSERT_EQ(alone.values, together[i].values) << "x = " << batch[i][0];
+    ASSERT_EQ(alone.errors, together[i].errors) << "x = " << batch[i][0];
+  }
 }
 
 TEST(Batches, ReorderingThePointsReordersTheResults) {

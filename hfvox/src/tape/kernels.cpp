@@ -21,6 +21,24 @@ template <class F>
 inline void sleef1(F f, double* d, const double* a, int w) {
   for (int i = 0; i < w; i += 2) _mm_storeu_pd(d + i, f(_mm_loadu_pd(a + i)));
 }
+// sin, cos and tan: SLEEF picks its argument reduction for both lanes at once, and where one
+// lane is huge (|x| >= 1e14, its slowest reduction) the other lane's result can change in its
+// last bits. A pair with a lane that large is therefore computed one lane at a time (each lane
+// paired with itself), so that the value depends on the point alone. kTrigPairedBelow is under
+// SLEEF's bound with a margin; the kernels test checks the property over random magnitudes.
+constexpr double kTrigPairedBelow = 1e13;
+template <class F>
+inline void sleef_trig(F f, double* d, const double* a, int w) {
+  for (int i = 0; i < w; i += 2) {
+    if (std::fabs(a[i]) < kTrigPairedBelow && std::fabs(a[i + 1]) < kTrigPairedBelow) {
+      _mm_storeu_pd(d + i, f(_mm_loadu_pd(a + i)));
+      continue;
+    }
+    const double x0 = a[i], x1 = a[i + 1];
+    d[i] = _mm_cvtsd_f64(f(_mm_set1_pd(x0)));
+    d[i + 1] = _mm_cvtsd_f64(f(_mm_set1_pd(x1)));
+  }
+}
 template <class F>
 inline void sleef2(F f, double* d, const double* a, const double* b, int w) {
   for (int i = 0; i < w; i += 2) _mm_storeu_pd(d + i, f(_mm_loadu_pd(a + i), _mm_loadu_pd(b + i)));
@@ -255,14 +273,16 @@ void run_log(Op op, const Operands& o) {
 
 // tan: 0 and a division by zero where |cos| < EPS.
 void run_tan(const Operands& o) {
-  sleef1(Sleef_cosd2_u10, o.d, o.a, o.w);
-  for (int i = 0; i < o.w; ++i) o.lanes.flag(i, std::fabs(o.d[i]) < kEps, ErrorKind::DivisionByZero);
-  // d holds cos; compute tan separately, then zero the failing lanes.
+  sleef_trig(Sleef_cosd2_u10, o.d, o.a, o.w);
+  for (int i = 0; i < o.w; ++i) {
+    const bool bad = std::fabs(o.d[i]) < kEps;
+    o.lanes.flag(i, bad, ErrorKind::DivisionByZero);
+    o.d[i] = bad ? 1.0 : 0.0;  // d holds where cos is too small; tan goes there below
+  }
   for (int i = 0; i < o.w; i += 2) {
-    __m128d cs = _mm_loadu_pd(o.d + i);
-    __m128d t = Sleef_tand2_u10(_mm_loadu_pd(o.a + i));
-    __m128d bad = _mm_cmplt_pd(_mm_andnot_pd(_mm_set1_pd(-0.0), cs), _mm_set1_pd(kEps));
-    _mm_storeu_pd(o.d + i, _mm_andnot_pd(bad, t));
+    double t[2];
+    sleef_trig(Sleef_tand2_u10, t, o.a + i, 2);
+    for (int k = 0; k < 2; ++k) o.d[i + k] = o.d[i + k] != 0.0 ? 0.0 : t[k];
   }
 }
 
@@ -396,8 +416,8 @@ void run_instruction(const Instr& in, double* regs, int stride, int w, int n, st
     case Op::Sqrt: run_sqrt(o); break;
     case Op::Exp: sleef1(Sleef_expd2_u10, d, a, w); break;
     case Op::Log: case Op::Log10: run_log(in.op, o); break;
-    case Op::Sin: sleef1(Sleef_sind2_u10, d, a, w); break;
-    case Op::Cos: sleef1(Sleef_cosd2_u10, d, a, w); break;
+    case Op::Sin: sleef_trig(Sleef_sind2_u10, d, a, w); break;
+    case Op::Cos: sleef_trig(Sleef_cosd2_u10, d, a, w); break;
     case Op::Tan: run_tan(o); break;
     case Op::Asin: case Op::Acos: run_asin_acos(in.op, o); break;
     case Op::Atan: sleef1(Sleef_atand2_u10, d, a, w); break;
