@@ -13,15 +13,7 @@
 namespace npr {
 namespace {
 
-MediaStyle cartoon() {
-  MediaStyle m;
-  m.threshold = ThresholdStyle{};
-  ThresholdEntry e;
-  e.threshold = 0.5;
-  e.colour = Rgbft{1, 1, 1, 0, 0};
-  m.threshold->entries.push_back(e);
-  return m;
-}
+MediaStyle cartoon() { return test::oneLevelCartoon(); }
 
 MediaStyle withSilhouettes() {
   MediaStyle m = cartoon();

@@ -15,6 +15,7 @@
 #include "npr/density_jet.h"
 #include "npr/ink_lines.h"
 #include "npr/lit_tones.h"
+#include "npr/media_style.h"
 #include "npr/pixel_footprint.h"
 #include "npr/surface_sample.h"
 #include "npr/threshold_crossings.h"
@@ -294,6 +295,17 @@ inline double distanceToSegments(const StrokePoint& p, const std::vector<InkSegm
     best = std::min(best, std::hypot(p.x - g.from.x - t * ax, p.y - g.from.y - t * ay));
   }
   return best;
+}
+
+// A one-level cartoon (white at density 0.5), the style the frame-pass tests add lines to.
+inline MediaStyle oneLevelCartoon() {
+  MediaStyle m;
+  m.threshold = ThresholdStyle{};
+  ThresholdEntry e;
+  e.threshold = 0.5;
+  e.colour = Rgbft{1, 1, 1, 0, 0};
+  m.threshold->entries.push_back(e);
+  return m;
 }
 
 }  // namespace npr::test

@@ -208,12 +208,7 @@ TEST(InkThreads, HatchingGivesTheSameImageAt1_2_3And8Threads) {
 
 TEST(InkThreads, TheFramePassGivesTheSamePictureAt1_2_3And8Threads) {
   const StackedBalls& scene = stackedBalls();
-  MediaStyle m;
-  m.threshold = ThresholdStyle{};
-  ThresholdEntry e;
-  e.threshold = 0.5;
-  e.colour = Rgbft{1, 1, 1, 0, 0};
-  m.threshold->entries.push_back(e);
+  MediaStyle m = test::oneLevelCartoon();
   m.threshold->lines.push_back(silhouettesAndSuggestive());
   ASSERT_EQ(m.finalize(), "");
   auto passed = [&](int threads) {
