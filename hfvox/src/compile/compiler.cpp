@@ -320,7 +320,8 @@ class Compiler {
   // constants in every iteration: it runs here, once, instead of at every point of every batch
   // and box. Only outside any condition on the point (guard < 0), where every point would run it
   // and spend its steps. Anything that cannot be folded (an instruction left to run time, an
-  // error, the step limit, the work budget) abandons the attempt and leaves no trace of it.
+  // error, the step limit, an iteration that changes nothing, the work budget) abandons the
+  // attempt and leaves no trace of it.
   bool run_at_compile_time(const Stmt& s, Env& env, int guard) {
     if (guard >= 0 || !B_.optimizing()) return false;
     const Builder::Mark mark = B_.mark();
