@@ -20,7 +20,7 @@ fastest() { printf '%s\n' "$@" | sort -g | head -n 1; }
 # the sampling itself (its seconds, from hfvox's summary line): start-up, what is written after
 # the last sample (the rest of the file, an OpenVDB tree) and the file's fsync
 voxelize() {
-  local t0 t1 sampling
+  local t0 t1
   t0=$EPOCHREALTIME
   /usr/bin/time -f "%U %S %R" -o "$work/time" "$hfvox" voxelize "$here/models/steam.hf" -o "$work/v.$2" \
     --res "$1" --bbox -8,-8,-8,8,8,8 --range 0,0.25 --format "$( [ "$2" = vdb ] && echo vdb || echo df3-float)" \
@@ -30,6 +30,7 @@ voxelize() {
   wall=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f", b - a }')
   sampling=$(sed -n 's/.* voxels of .* in \([0-9.]*\) s (.*/\1/p' "$work/vlog" | tail -n 1)
   tail=$(awk -v w="$wall" -v s="${sampling:-0}" 'BEGIN { printf "%.3f", w - s }')
+  sampling=${sampling:-$wall}
   read -r u s faults <"$work/time"
   cpu=$(awk -v u="$u" -v s="$s" 'BEGIN { printf "%.2f", u + s }')
 }
@@ -48,22 +49,23 @@ echo
 echo "\`bench/two_threads.sh build/bin/povray build/bin/hfvox build/volumes $repeat $big $huge\`"
 echo "(fastest of $repeat runs, one thread and two in turn; $(nproc) cores; $(uptime | sed 's/.*load average: /load average before: /'))"
 echo
-echo "| job | one thread | two threads | ratio | CPU, one thread | CPU, two threads | cores busy, one / two | outside sampling, one / two | page faults, one / two |"
-echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+echo "| job | one thread | two threads | ratio | CPU, one thread | CPU, two threads | cores busy, one / two | outside sampling, one / two | sampling alone, ratio | page faults, one / two |"
+echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
 for job in "$big vdb" "$big df3" "$huge vdb"; do
   read -r res format <<<"$job"
-  w1=() w2=() c1=() c2=() f1=() f2=() l1=() l2=()
+  w1=() w2=() c1=() c2=() f1=() f2=() l1=() l2=() s1=() s2=()
   for _ in $(seq "$repeat"); do
-    voxelize "$res" "$format" 1; w1+=("$wall") c1+=("$cpu") f1+=("$faults") l1+=("$tail")
-    voxelize "$res" "$format" 2; w2+=("$wall") c2+=("$cpu") f2+=("$faults") l2+=("$tail")
+    voxelize "$res" "$format" 1; w1+=("$wall") c1+=("$cpu") f1+=("$faults") l1+=("$tail") s1+=("$sampling")
+    voxelize "$res" "$format" 2; w2+=("$wall") c2+=("$cpu") f2+=("$faults") l2+=("$tail") s2+=("$sampling")
   done
   a=$(fastest "${w1[@]}") b=$(fastest "${w2[@]}")
   awk -v r="$res" -v f="$format" -v a="$a" -v b="$b" -v c1="$(fastest "${c1[@]}")" -v c2="$(fastest "${c2[@]}")" \
       -v f1="$(fastest "${f1[@]}")" -v f2="$(fastest "${f2[@]}")" \
-      -v l1="$(fastest "${l1[@]}")" -v l2="$(fastest "${l2[@]}")" 'BEGIN {
+      -v l1="$(fastest "${l1[@]}")" -v l2="$(fastest "${l2[@]}")" \
+      -v s1="$(fastest "${s1[@]}")" -v s2="$(fastest "${s2[@]}")" 'BEGIN {
     name = f == "vdb" ? "VDB" : "float DF3"
-    printf "| `hfvox voxelize` steam %d³ to %s (wall) | %.2f s | %.2f s | %.2f× | %.2f s | %.2f s | %.2f / %.2f | %.2f s / %.2f s | %d / %d |\n",
-      r, name, a, b, a / b, c1, c2, c1 / a, c2 / b, l1, l2, f1, f2 }'
+    printf "| `hfvox voxelize` steam %d³ to %s (wall) | %.2f s | %.2f s | %.2f× | %.2f s | %.2f s | %.2f / %.2f | %.2f s / %.2f s | %.2f× | %d / %d |\n",
+      r, name, a, b, a / b, c1, c2, c1 / a, c2 / b, l1, l2, s1 / s2, f1, f2 }'
 done
 for job in "steam_direct.pov 640 480 the direct steam cartoon" "steam_threshold.pov 1920 1080 the 200³ DF3 cartoon" \
            "steam_strokes.pov 640 480 the steam strokes"; do
@@ -75,18 +77,17 @@ for job in "steam_direct.pov 640 480 the direct steam cartoon" "steam_threshold.
   done
   a=$(fastest "${t1[@]}") b=$(fastest "${t2[@]}")
   awk -v n="$what" -v w="$w" -v h="$h" -v a="$a" -v b="$b" 'BEGIN {
-    printf "| %s at %dx%d (trace) | %.2f s | %.2f s | %.2f× | | | | | |\n", n, w, h, a, b, a / b }'
+    printf "| %s at %dx%d (trace) | %.2f s | %.2f s | %.2f× | | | | | | |\n", n, w, h, a, b, a / b }'
   if [ "${p1[0]}" != - ]; then
     awk -v a="$(fastest "${p1[@]}")" -v b="$(fastest "${p2[@]}")" 'BEGIN {
-      printf "| its stroke pass (after the trace) | %.1f ms | %.1f ms | %.2f× | | | | | |\n", a, b, a / b }'
+      printf "| its stroke pass (after the trace) | %.1f ms | %.1f ms | %.2f× | | | | | | |\n", a, b, a / b }'
   fi
 done
 echo
-echo "Cores busy is the CPU time over the wall time. With --threads 1 the volume's writer (the calling"
-echo "thread: composing planes, and the kernel's copy of them into the file) already runs beside the"
-echo "one worker, on the other core; so one thread is more than one core, and two threads can gain"
-echo "at most what that leaves. Outside sampling: the wall time minus the sampling's own seconds"
-echo "(hfvox's summary line), that is start-up, what is written after the last sample (the rest of"
-echo "a DF3, an OpenVDB tree) and the file's fsync: time in which at most one thread has work."
+echo "Cores busy is the CPU time over the wall time. Outside sampling is the wall time minus the"
+echo "sampling's own seconds (hfvox's summary line): start-up, what is written after the last sample"
+echo "(the rest of a DF3; an OpenVDB tree, merged and written) and the file's fsync, time in which"
+echo "at most one thread has work, so a second thread does not shorten it. Sampling alone: the"
+echo "ratio of the sampling's own seconds, one thread against two, which that time does not touch."
 echo
 echo "Targets: each voxelize at least 1.8× (1.7× where memory bandwidth is shown to be the limit); renders 1.9× or better."

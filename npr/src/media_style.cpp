@@ -159,6 +159,12 @@ bool MediaStyle::needsSurfaces() const {
   return threshold && (!threshold->lines.empty() || (threshold->lit && threshold->lit->hatch));
 }
 
+bool MediaStyle::needsNormals() const {
+  if (!threshold) return false;
+  const bool worldHatching = threshold->lit && threshold->lit->hatch && threshold->lit->hatch->worldAnchored;
+  return !threshold->lines.empty() || worldHatching;
+}
+
 bool MediaStyle::needsCurvature() const {
   if (!threshold) return false;
   for (const LineStyle& l : threshold->lines)

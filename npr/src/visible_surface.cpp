@@ -21,12 +21,13 @@ std::optional<SurfaceSample> visibleSurface(const MediaStyle& style, const Media
   if (footprint != nullptr)
     if (const std::optional<double> size = pixelSizeAt(*footprint, ray, p); size && *size > 0) step = 0.5 * *size;
   if (!(step > 0) || !std::isfinite(step)) step = 1e-6;
-  // Without suggestive contours only the normal is needed: the gradient alone (the lit cartoon's).
+  // Without suggestive contours only the normal is needed: the gradient alone (the lit cartoon's);
+  // hatching fixed to the screen alone needs not even that (the sample then has no normal).
   const bool curvature = style.needsCurvature();
   DensityJet jet;
   if (curvature)
     jet = density.jet(p, step, pointwise);
-  else
+  else if (style.needsNormals())
     jet.gradient = density.gradient(p, step, pointwise);
   SurfaceSample s = sampleSurface(ray, t, level, jet, curvature, footprint);
   s.tone = std::uint8_t(tone);

@@ -161,6 +161,9 @@ struct MediaStyle {
   // lines or hatching, with its radial curvature for suggestive contours; and the pixel's size
   // along the ray (npr/world_width.h) for strokes or an outline with world widths.
   bool needsSurfaces() const;
+  // The surface's normal (and its tangent steps): lines need it, and hatching on world planes;
+  // hatching fixed to the screen reads only a sample's level, tone and pixel size.
+  bool needsNormals() const;
   bool needsCurvature() const;
   bool needsPixelScale() const;
   // The camera rays of a pixel's neighbours are needed (npr/pixel_footprint.h): for smooth edges,

@@ -2,7 +2,8 @@
 // centre ray is traced: the sample of the level surface it shows (npr/surface_sample.h), taken at
 // the ray's first crossing of the deepest npr_threshold level it reaches, with the density's jet
 // there (MediaDensity::jet; its gradient alone, MediaDensity::gradient, for styles without
-// suggestive contours, which need no curvature).
+// suggestive contours, which need no curvature; nothing of it for hatching fixed to the screen
+// alone, which needs no normal: MediaStyle::needsNormals).
 //
 // Densities differentiated numerically take differences over half a pixel (the pixel's size at
 // the crossing, world_width.h): detail finer than a pixel cannot be drawn, and differences that

@@ -95,5 +95,50 @@ TEST(VisibleSurface, ADensityDifferentiatedNumericallyIsDifferencedOverHalfAPixe
   EXPECT_NEAR(h, 0.5 * pixel, 1e-4 * pixel);
 }
 
+// Lit tones with hatching (fixed to the screen, or on world planes with `world`), no lines.
+MediaStyle hatchedOnly(bool world) {
+  MediaStyle m;
+  m.threshold = ThresholdStyle{};
+  for (double t : {0.3, 0.6}) {
+    ThresholdEntry e;
+    e.threshold = t;
+    m.threshold->entries.push_back(e);
+  }
+  m.threshold->lit = LitStyle{};
+  m.threshold->lit->tones = 3;
+  m.threshold->lit->hatch = HatchStyle{};
+  m.threshold->lit->hatch->worldAnchored = world;
+  if (world) m.threshold->lit->hatch->spacing = 0.2;
+  EXPECT_EQ(m.finalize(), "");
+  return m;
+}
+
+TEST(VisibleSurface, HatchingFixedToTheScreenAloneEvaluatesNoGradientAndOnWorldPlanesDoes) {
+  for (bool world : {false, true}) {
+    Traced traced;
+    traced.style = hatchedOnly(world);
+    const PixelFootprint footprint = traced.camera.footprint(36, 29);
+    CrossingOptions options;
+    options.samples = 64;
+    const CrossingResult found =
+        traced.density.find(footprint.centre, 0, 20, traced.style.thresholds.data(), 2, options, traced.ball);
+    Probe probe;
+    probe.inner = &traced.ball;
+    const std::optional<SurfaceSample> s =
+        visibleSurface(traced.style, traced.density, footprint.centre, 20, found, 2, &footprint, probe);
+    ASSERT_TRUE(s);
+    EXPECT_EQ(s->level, 2);
+    EXPECT_EQ(s->tone, 2);
+    EXPECT_GT(s->worldPerPixel, 0.0f) << "world widths still know the pixel's size";
+    EXPECT_EQ(traced.style.needsNormals(), world);
+    if (world) {
+      EXPECT_FALSE(probe.xs.empty()) << "world planes need the tangent steps, so the normal";
+      EXPECT_TRUE(s->hasSteps());
+    } else {
+      EXPECT_TRUE(probe.xs.empty()) << "the density was evaluated " << probe.xs.size() << " times";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace npr
