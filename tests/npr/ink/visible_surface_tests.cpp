@@ -18,7 +18,7 @@ using test::PinholeCamera;
 
 // Levels 0.3 and 0.6 of one ball of radius 2 (level T is the sphere of radius 2 (1 - T)), with
 // suggestive contours asked for.
-MediaStyle twoLevels() {
+MediaStyle levels03And06() {
   MediaStyle m;
   m.threshold = ThresholdStyle{};
   for (double t : {0.3, 0.6}) {
@@ -26,6 +26,11 @@ MediaStyle twoLevels() {
     e.threshold = t;
     m.threshold->entries.push_back(e);
   }
+  return m;
+}
+
+MediaStyle twoLevels() {
+  MediaStyle m = levels03And06();
   LineStyle l;
   l.suggestive = true;
   m.threshold->lines.push_back(l);
@@ -97,13 +102,7 @@ TEST(VisibleSurface, ADensityDifferentiatedNumericallyIsDifferencedOverHalfAPixe
 
 // Lit tones with hatching (fixed to the screen, or on world planes with `world`), no lines.
 MediaStyle hatchedOnly(bool world) {
-  MediaStyle m;
-  m.threshold = ThresholdStyle{};
-  for (double t : {0.3, 0.6}) {
-    ThresholdEntry e;
-    e.threshold = t;
-    m.threshold->entries.push_back(e);
-  }
+  MediaStyle m = levels03And06();
   m.threshold->lit = LitStyle{};
   m.threshold->lit->tones = 3;
   m.threshold->lit->hatch = HatchStyle{};
