@@ -152,18 +152,18 @@ std::vector<double> radialCurvatureDerivatives(const SurfaceImageView& view, con
     return kNaN;
   };
   forEachRowBand(0, H, threads, [&](int, int y0, int y1) {
-  for (int y = y0; y < y1; ++y)
-    for (int x = 0; x < W; ++x) {
-      const SurfaceSample& s = view.at(x, y);
-      if (s.level == 0 || !std::isfinite(kappa(x, y)) || !s.hasSteps()) continue;
-      // w = a stepRight + b stepDown, least squares in the tangent plane
-      const Vec3 r = s.stepRight.vec(), d = s.stepDown.vec(), w = s.radial.vec();
-      const double rr = dot(r, r), rd = dot(r, d), dd = dot(d, d), rw = dot(r, w), dw = dot(d, w);
-      const double det = rr * dd - rd * rd;
-      if (!(det > 1e-12 * rr * dd)) continue;
-      const double a = (rw * dd - dw * rd) / det, b = (dw * rr - rw * rd) / det;
-      out[std::size_t(y) * std::size_t(W) + std::size_t(x)] = a * slope(x, y, 1, 0) + b * slope(x, y, 0, 1);
-    }
+    for (int y = y0; y < y1; ++y)
+      for (int x = 0; x < W; ++x) {
+        const SurfaceSample& s = view.at(x, y);
+        if (s.level == 0 || !std::isfinite(kappa(x, y)) || !s.hasSteps()) continue;
+        // w = a stepRight + b stepDown, least squares in the tangent plane
+        const Vec3 r = s.stepRight.vec(), d = s.stepDown.vec(), w = s.radial.vec();
+        const double rr = dot(r, r), rd = dot(r, d), dd = dot(d, d), rw = dot(r, w), dw = dot(d, w);
+        const double det = rr * dd - rd * rd;
+        if (!(det > 1e-12 * rr * dd)) continue;
+        const double a = (rw * dd - dw * rd) / det, b = (dw * rr - rw * rd) / det;
+        out[std::size_t(y) * std::size_t(W) + std::size_t(x)] = a * slope(x, y, 1, 0) + b * slope(x, y, 0, 1);
+      }
   });
   return out;
 }

@@ -25,7 +25,7 @@ inline void sleef1(F f, double* d, const double* a, int w) {
 // lane is huge (|x| >= 1e14, its slowest reduction) the other lane's result can change in its
 // last bits. A pair with a lane that large is therefore computed one lane at a time (each lane
 // paired with itself), so that the value depends on the point alone. kTrigPairedBelow is under
-// SLEEF's bound with a margin; the kernels test checks the property over random magnitudes.
+// SLEEF's bound with a margin; tests/hfvox/batch_test.cpp checks the property over random magnitudes.
 constexpr double kTrigPairedBelow = 1e13;
 template <class F>
 inline void sleef_trig(F f, double* d, const double* a, int w) {
@@ -273,16 +273,15 @@ void run_log(Op op, const Operands& o) {
 
 // tan: 0 and a division by zero where |cos| < EPS.
 void run_tan(const Operands& o) {
-  sleef_trig(Sleef_cosd2_u10, o.d, o.a, o.w);
-  for (int i = 0; i < o.w; ++i) {
-    const bool bad = std::fabs(o.d[i]) < kEps;
-    o.lanes.flag(i, bad, ErrorKind::DivisionByZero);
-    o.d[i] = bad ? 1.0 : 0.0;  // d holds where cos is too small; tan goes there below
-  }
   for (int i = 0; i < o.w; i += 2) {
-    double t[2];
+    double c[2], t[2];
+    sleef_trig(Sleef_cosd2_u10, c, o.a + i, 2);
     sleef_trig(Sleef_tand2_u10, t, o.a + i, 2);
-    for (int k = 0; k < 2; ++k) o.d[i + k] = o.d[i + k] != 0.0 ? 0.0 : t[k];
+    for (int k = 0; k < 2; ++k) {
+      const bool bad = std::fabs(c[k]) < kEps;
+      o.lanes.flag(i + k, bad, ErrorKind::DivisionByZero);
+      o.d[i + k] = bad ? 0.0 : t[k];
+    }
   }
 }
 

@@ -40,17 +40,17 @@ double norm3(double a, double b, double c) {
   return std::hypot(std::hypot(a, b), c);
 }
 
-// An arc in its own frame: ar (cos t, sin t, 0) for t in [0, th], 0 <= th <= pi, with
-// c = cos th and s = sin th (computed once for all the distances to it).
-struct LocalArc {
-  double ar, th, c, s;
+// Where an arc of angle th (0 <= th <= pi) ends, as c = cos th and s = sin th: computed once for
+// all the distances to it.
+struct ArcEnd {
+  double c, s;
 };
 
 // The smallest and largest distance from q (in the arc's frame) to the arc r (cos t, sin t, 0),
 // t in [0, th] (r < 0 puts the arc on the opposite side: q is reflected instead).
-void arc_distances(const double* q_in, double r, const LocalArc& arc, double* near, double* far) {
+void arc_distances(const double* q_in, double r, const ArcEnd& arc, double* near, double* far) {
   const double q[3] = {r < 0 ? -q_in[0] : q_in[0], r < 0 ? -q_in[1] : q_in[1], q_in[2]};
-  const double ar = arc.ar;
+  const double ar = std::fabs(r);
   const double rho = norm3(q[0], q[1], 0.0);
   *far = norm3(rho + ar, q[2], 0.0) * (1 + 1e-12);
   // The circle's nearest point to q lies on the arc when q's direction is within the arc's
@@ -93,14 +93,14 @@ double add_arc_parts(const IntervalRef* args, int k, const BoxCentre& box, Field
   // seen from q turned by -j th/8 about the arc's axis.
   auto add_part = [&](const double* q, double th) {
     double near, far;
-    arc_distances(q, r, {std::fabs(r), th, std::cos(th), std::sin(th)}, &near, &far);
+    arc_distances(q, r, {std::cos(th), std::sin(th)}, &near, &far);
     const int pieces = near - radius < 3 * std::fabs(r) ? 8 : 1;
     if (pieces == 1) {
       bound->add(th, s, std::max(0.0, near - radius), far + radius);
       return;
     }
     const double step = th / pieces;
-    const LocalArc piece{std::fabs(r), step, std::cos(step), std::sin(step)};
+    const ArcEnd piece{std::cos(step), std::sin(step)};
     double turned[3] = {q[0], q[1], q[2]};
     for (int j = 0; j < pieces; ++j) {
       if (j > 0) {  // turned by -step once more (the rounding of 8 turns is within the margins)
